@@ -1,0 +1,53 @@
+// The radio graph: n agents, m undirected edges kept in scenario order, one weight per edge.
+// Connectivity questions are asked of a subset of the edges (a Mask), because the active graph
+// G^D_k = (V, E_k) changes every step while the vertex set does not.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "agents/mask.hpp"
+
+namespace jamsim {
+
+struct Edge {
+  int u = 0;
+  int v = 0;
+};
+
+class Graph {
+ public:
+  Graph() = default;
+  // Throws std::invalid_argument on a self-loop, a duplicate edge, a node out of range, a
+  // non-positive weight or more edges than a Mask holds. Connectivity is the loader's to check.
+  Graph(int agents, std::vector<Edge> edges, std::vector<double> weights);
+
+  int agents() const { return n_; }
+  int edge_count() const { return static_cast<int>(edges_.size()); }
+  const Edge& edge(int e) const { return edges_[static_cast<std::size_t>(e)]; }
+  const std::vector<Edge>& edges() const { return edges_; }
+  double weight(int e) const { return weights_[static_cast<std::size_t>(e)]; }
+  const std::vector<double>& weights() const { return weights_; }
+  Mask all_edges() const { return low_bits(edge_count()); }
+  // Edges adjacent to a node (the set a node attack jams).
+  Mask incident(int node) const { return incident_[static_cast<std::size_t>(node)]; }
+
+  // Label of each agent's component in (V, active): the smallest agent index in it.
+  std::vector<int> component_labels(Mask active) const;
+  // Components as sorted member lists, ordered by their smallest member.
+  std::vector<std::vector<int>> components(Mask active) const;
+  int component_count(Mask active) const;
+  // The agent-group index c(G') = sum_p |V_p|^2 - n^2 (MODEL.md section 1); 0 when connected.
+  double group_index(Mask active) const;
+  bool connected(Mask active) const { return component_count(active) == 1; }
+  // Sum of weights at each agent (must stay below 1 for the update to be a convex combination).
+  std::vector<double> weight_sums() const;
+
+ private:
+  int n_ = 0;
+  std::vector<Edge> edges_;
+  std::vector<double> weights_;
+  std::vector<Mask> incident_;
+};
+
+}  // namespace jamsim

@@ -1,0 +1,108 @@
+#include "agents/link_model.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace jamsim {
+
+const char* to_string(JamLevel level) {
+  switch (level) {
+    case JamLevel::none:
+      return "none";
+    case JamLevel::normal:
+      return "normal";
+    case JamLevel::strong:
+      return "strong";
+  }
+  return "?";
+}
+
+LinkModel::LinkModel(Kind kind, int edges, SinrParams params)
+    : kind_(kind), edges_(edges), params_(std::move(params)) {
+  tabulate();
+}
+
+LinkModel LinkModel::binary(int edges) { return LinkModel(Kind::binary, edges, SinrParams{}); }
+
+LinkModel LinkModel::sinr(const SinrParams& params, int edges) {
+  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!positive(params.noise) || !positive(params.tx_power) || !positive(params.boost_power) ||
+      !positive(params.threshold) || !std::isfinite(params.jam_normal) ||
+      !std::isfinite(params.jam_strong) || params.jam_normal < 0.0 || params.jam_strong < 0.0)
+    throw std::invalid_argument("SINR parameters must be finite, powers non-negative, noise and threshold positive");
+  for (const auto* list : {&params.gains, &params.jam_gains}) {
+    if (!list->empty() && list->size() != static_cast<std::size_t>(edges))
+      throw std::invalid_argument("per-edge gains need one value per edge");
+    for (double g : *list)
+      if (!positive(g)) throw std::invalid_argument("gains must be positive and finite");
+  }
+  return LinkModel(Kind::sinr, edges, params);
+}
+
+double LinkModel::jam_power(JamLevel level) const {
+  if (kind_ == Kind::binary) return static_cast<double>(level);  // nominal units: 0, 1, 2
+  switch (level) {
+    case JamLevel::none:
+      return 0.0;
+    case JamLevel::normal:
+      return params_.jam_normal;
+    case JamLevel::strong:
+      return params_.jam_strong;
+  }
+  return 0.0;
+}
+
+double LinkModel::tx_power(bool boosted) const {
+  if (kind_ == Kind::binary) return boosted ? 2.0 : 1.0;  // nominal units
+  return boosted ? params_.boost_power : params_.tx_power;
+}
+
+double LinkModel::sinr_of(int edge, JamLevel level, bool boosted) const {
+  if (kind_ == Kind::binary) return 0.0;
+  const auto e = static_cast<std::size_t>(edge);
+  const double g = params_.gains.empty() ? 1.0 : params_.gains[e];
+  const double gj = params_.jam_gains.empty() ? 1.0 : params_.jam_gains[e];
+  return g * tx_power(boosted) / (params_.noise + gj * jam_power(level));
+}
+
+bool LinkModel::is_up(int edge, JamLevel level, bool boosted) const {
+  if (kind_ == Kind::binary) {
+    return level == JamLevel::none || (level == JamLevel::normal && boosted);
+  }
+  return sinr_of(edge, level, boosted) >= params_.threshold;
+}
+
+void LinkModel::tabulate() {
+  for (int level = 0; level < 3; ++level) {
+    for (int b = 0; b < 2; ++b) {
+      Mask up = 0;
+      for (int e = 0; e < edges_; ++e)
+        if (is_up(e, static_cast<JamLevel>(level), b == 1)) up |= bit(e);
+      up_[static_cast<std::size_t>(level)][static_cast<std::size_t>(b)] = up;
+    }
+    recoverable_[static_cast<std::size_t>(level)] =
+        ~up_[static_cast<std::size_t>(level)][0] & up_[static_cast<std::size_t>(level)][1] &
+        low_bits(edges_);
+  }
+}
+
+std::vector<std::string> LinkModel::describe() const {
+  std::vector<std::string> lines;
+  const Mask all = low_bits(edges_);
+  for (int level = 0; level < 3; ++level) {
+    const auto l = static_cast<std::size_t>(level);
+    const int down = popcount(all & ~up_[l][0]);
+    const int restored = popcount(recoverable_[l]);
+    std::string line = std::string(to_string(static_cast<JamLevel>(level))) + ": ";
+    if (down == 0) {
+      line += "no edge goes down";
+    } else {
+      line += std::to_string(down) + "/" + std::to_string(edges_) + " edges down; a boost restores " +
+              std::to_string(restored) + "/" + std::to_string(down);
+    }
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+}  // namespace jamsim

@@ -1,0 +1,43 @@
+// Bit sets of edges or nodes. Bit e stands for edge e (node e in node mode), so sets have a total
+// order (their integer value) that the planner's tie rules use, and iteration is always ascending.
+#pragma once
+
+#include <bit>
+#include <cstdint>
+#include <vector>
+
+namespace jamsim {
+
+using Mask = std::uint64_t;
+
+// Masks are 64-bit words: scenarios with more edges (or nodes, in node mode) are refused at load.
+inline constexpr int kMaxMaskBits = 64;
+
+inline int popcount(Mask m) { return std::popcount(m); }
+
+inline Mask bit(int i) { return Mask{1} << i; }
+
+inline Mask low_bits(int count) { return count >= 64 ? ~Mask{0} : (Mask{1} << count) - 1; }
+
+template <class F>
+void for_each_bit(Mask m, F&& f) {
+  while (m != 0) {
+    f(std::countr_zero(m));
+    m &= m - 1;
+  }
+}
+
+inline std::vector<int> mask_to_list(Mask m) {
+  std::vector<int> out;
+  out.reserve(static_cast<std::size_t>(popcount(m)));
+  for_each_bit(m, [&](int i) { out.push_back(i); });
+  return out;
+}
+
+inline Mask list_to_mask(const std::vector<int>& items) {
+  Mask m = 0;
+  for (const int i : items) m |= bit(i);
+  return m;
+}
+
+}  // namespace jamsim

@@ -1,0 +1,46 @@
+// What a player knows when it decides (MODEL.md section 6), copied at the decision event. A
+// strategy is a pure function of it; nothing in it points back into the running simulation.
+#pragma once
+
+#include <limits>
+#include <memory>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "players/game_spec.hpp"
+
+namespace jamsim {
+
+struct Snapshot {
+  Role who = Role::attacker;
+  Step k = 0;
+  State x;                           // X[k]
+  std::array<double, 2> spent{};     // both players' energy spent at steps 0..k-1
+  // The opponent's actions committed at decisions before k, for steps >= k, ascending by step.
+  // Steps missing here (before its first decision, after its last commitment) are empty.
+  std::vector<std::pair<Step, Action>> opponent_commitments;
+  // The defender sees the attacker's action of step k.
+  std::optional<Action> attacker_now;
+  std::shared_ptr<const GameSpec> spec;
+
+  const GameSpec& game() const { return *spec; }
+};
+
+// A decision's result: the actions for steps k .. k + actions.size() - 1.
+struct Plan {
+  std::vector<Action> actions;
+  bool has_value = false;
+  double value = 0.0;       // the deciding player's utility over its window
+  std::uint64_t nodes = 0;  // tree nodes expanded
+};
+
+class Strategy {
+ public:
+  virtual ~Strategy() = default;
+  virtual const char* name() const = 0;
+  // `steps` is how many actions to return (the decision's commitment).
+  virtual Plan decide(const Snapshot& snapshot, int steps) = 0;
+};
+
+}  // namespace jamsim

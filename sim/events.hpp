@@ -1,0 +1,86 @@
+// The events jamsim's processes exchange. Every payload is plain data (no pointers back into a
+// process), so an event can be recorded, compared in a test, or sent over a socket.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "agents/action.hpp"
+#include "agents/consensus.hpp"
+#include "agents/link_model.hpp"
+
+namespace jamsim {
+
+using Step = std::int64_t;
+
+enum class Role : unsigned char { attacker = 0, defender = 1 };
+inline const char* to_string(Role r) { return r == Role::attacker ? "attacker" : "defender"; }
+inline Role opponent(Role r) { return r == Role::attacker ? Role::defender : Role::attacker; }
+inline int index(Role r) { return static_cast<int>(r); }
+
+// Self-addressed timers: a process schedules these for itself.
+struct DecisionDue {
+  Role who;
+};
+struct ActDue {
+  Role who;
+};
+struct SettleDue {};
+struct MeasureDue {};
+
+// Link-layer changes: one event per edge whose state changed since the previous step.
+struct JamChanged {
+  int edge;
+  JamLevel level;
+  double power;  // jamming power at the receivers
+};
+struct RecoveryChanged {
+  int edge;
+  bool boosted;
+  double power;  // transmit power now in use
+};
+
+// A player's action of step k, with its energy account after it.
+struct ActionTaken {
+  Role who;
+  Step k;
+  Action action;
+  double cost;
+  double spent;   // cumulative, including this step
+  double supply;  // kappa + rho * k
+  double wasted;  // cumulative (defender)
+};
+
+struct DecisionMade {
+  Role who;
+  Step k;
+  Step window_end;   // k + h - 1
+  Step commit_end;   // last step this decision commits
+  std::string strategy;
+  std::vector<Action> plan;  // actions for k .. commit_end
+  bool has_value = false;
+  double value = 0.0;
+  std::uint64_t nodes = 0;
+  double elapsed_ms = -1.0;  // only with --timings
+};
+
+struct LinksSettled {
+  Step k;
+  Mask active;
+};
+
+struct SwarmUpdated {
+  Step k;
+  State x_next;  // X[k+1]
+  double z;
+  double c;
+  int components;
+};
+
+using Payload = std::variant<DecisionDue, ActDue, SettleDue, MeasureDue, JamChanged,
+                             RecoveryChanged, ActionTaken, DecisionMade, LinksSettled,
+                             SwarmUpdated>;
+
+}  // namespace jamsim

@@ -1,0 +1,44 @@
+// Bad input is reported as an InputError naming the file, the line, the column and the key path;
+// the command line prints what() and exits with status 2 before anything is written.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace jamsim {
+
+class InputError : public std::runtime_error {
+ public:
+  // line and column are 1-based; 0 means unknown (the file as a whole).
+  InputError(std::string file, int line, int column, std::string key, std::string message)
+      : std::runtime_error(format(file, line, column, key, message)),
+        file_(std::move(file)),
+        line_(line),
+        column_(column),
+        key_(std::move(key)),
+        message_(std::move(message)) {}
+
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  int column() const { return column_; }
+  const std::string& key() const { return key_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  static std::string format(const std::string& file, int line, int column, const std::string& key,
+                            const std::string& message) {
+    std::string out = file;
+    if (line > 0) out += ":" + std::to_string(line) + ":" + std::to_string(column);
+    out += ": ";
+    if (!key.empty()) out += key + ": ";
+    return out + message;
+  }
+
+  std::string file_;
+  int line_;
+  int column_;
+  std::string key_;
+  std::string message_;
+};
+
+}  // namespace jamsim

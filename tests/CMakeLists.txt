@@ -1,0 +1,15 @@
+include(GoogleTest)
+
+# One binary per area keeps rebuilds small; all register with CTest.
+function(jamsim_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE jamsim_sim GTest::gtest GTest::gmock GTest::gtest_main jamsim_warnings)
+  target_compile_definitions(${name} PRIVATE JAMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "JAMSIM_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+endfunction()
+
+file(GLOB JAMSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src ${JAMSIM_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  jamsim_test(${name} ${src})
+endforeach()
