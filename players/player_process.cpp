@@ -115,8 +115,17 @@ void PlayerProcess::decide(Step k, Kernel& kernel) {
   commitments_.erase(commitments_.lower_bound(k), commitments_.end());
   for (std::size_t i = 0; i < steps; ++i) commitments_[k + static_cast<Step>(i)] = plan.actions[i];
 
-  DecisionMade made{role_,         k,        k + horizon - 1, commit_end,          strategy_->name(),
-                    plan.actions,  plan.has_value, plan.value, plan.nodes, -1.0};
+  DecisionMade made{role_,
+                    k,
+                    k + horizon - 1,
+                    commit_end,
+                    strategy_->name(),
+                    plan.actions,
+                    plan.expected_opponent,
+                    plan.has_value,
+                    plan.value,
+                    plan.nodes,
+                    -1.0};
   if (timings_)
     made.elapsed_ms = std::chrono::duration<double, std::milli>(stopped - started).count();
   kernel.publish(id_, k, decide_phase(), std::move(made));

@@ -157,6 +157,12 @@ Plan RollingHorizonPlanner::plan(const Snapshot& snapshot, int steps) const {
     else
       own.recover = r.recover;
     plan.actions.push_back(own);
+    Action other;
+    if (attacker)
+      other.recover = r.recover;
+    else
+      other = r.attack;
+    plan.expected_opponent.push_back(other);
     // Follow the equilibrium path: the decider's move, the opponent's modelled reply, the state.
     State next;
     game.stage(x, r.attack, r.recover, next);

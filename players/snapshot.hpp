@@ -30,6 +30,9 @@ struct Snapshot {
 // A decision's result: the actions for steps k .. k + actions.size() - 1.
 struct Plan {
   std::vector<Action> actions;
+  // The opponent's moves on the same equilibrium path (known or modelled), one per action: what
+  // the decider expects, recorded so a trace shows where expectation and play part.
+  std::vector<Action> expected_opponent;
   bool has_value = false;
   double value = 0.0;       // the deciding player's utility over its window
   std::uint64_t nodes = 0;  // tree nodes expanded

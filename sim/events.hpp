@@ -60,6 +60,7 @@ struct DecisionMade {
   Step commit_end;   // last step this decision commits
   std::string strategy;
   std::vector<Action> plan;  // actions for k .. commit_end
+  std::vector<Action> expected_opponent;  // the opponent's moves the plan expects (may be empty)
   bool has_value = false;
   double value = 0.0;
   std::uint64_t nodes = 0;

@@ -191,6 +191,13 @@ void Recorder::handle(const Event& event, Kernel& kernel) {
           for (std::size_t i = 0; i < p.plan.size(); ++i)
             plan.push_back(action_json(p.who, p.k + static_cast<Step>(i), p.plan[i], mode));
           j["plan"] = plan;
+          if (!p.expected_opponent.empty()) {
+            Json expected = Json::array();
+            for (std::size_t i = 0; i < p.expected_opponent.size(); ++i)
+              expected.push_back(action_json(opponent(p.who), p.k + static_cast<Step>(i),
+                                             p.expected_opponent[i], mode));
+            j["expected"] = expected;
+          }
           if (p.has_value) {
             j["value"] = p.value;
             j["nodes"] = p.nodes;
