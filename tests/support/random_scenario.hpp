@@ -1,0 +1,92 @@
+// Seeded random small scenarios for property tests: connected graphs with m <= 6, random
+// horizons, periods, offsets, energies and costs, both attack modes. Everything is drawn from the
+// generator handed in, so a failing seed reproduces exactly.
+#pragma once
+
+#include <algorithm>
+#include <memory>
+#include <random>
+#include <string>
+
+#include "sim/scenario.hpp"
+
+namespace jamsim::testing {
+
+struct RandomScenarioShape {
+  int min_agents = 3;
+  int max_agents = 4;
+  int max_edges = 5;
+  int max_horizon = 3;
+  bool allow_node_mode = true;
+  bool allow_offsets = true;
+};
+
+inline double uniform(std::mt19937& rng, double lo, double hi) {
+  return std::uniform_real_distribution<double>(lo, hi)(rng);
+}
+inline int pick(std::mt19937& rng, int lo, int hi) {
+  return std::uniform_int_distribution<int>(lo, hi)(rng);
+}
+
+inline Graph random_graph(std::mt19937& rng, int n, int max_edges) {
+  std::vector<Edge> edges;
+  // A random spanning tree keeps the graph connected; extra edges are added without repeats.
+  for (int v = 1; v < n; ++v) edges.push_back({pick(rng, 0, v - 1), v});
+  const int extra = pick(rng, 0, std::max(0, max_edges - (n - 1)));
+  for (int tries = 0; tries < 50 && static_cast<int>(edges.size()) < n - 1 + extra; ++tries) {
+    const int u = pick(rng, 0, n - 1);
+    const int v = pick(rng, 0, n - 1);
+    if (u == v) continue;
+    const bool seen = std::any_of(edges.begin(), edges.end(), [&](const Edge& e) {
+      return (e.u == u && e.v == v) || (e.u == v && e.v == u);
+    });
+    if (!seen) edges.push_back({u, v});
+  }
+  std::vector<int> degree(static_cast<std::size_t>(n), 0);
+  for (const Edge& e : edges) {
+    ++degree[static_cast<std::size_t>(e.u)];
+    ++degree[static_cast<std::size_t>(e.v)];
+  }
+  const int max_degree = *std::max_element(degree.begin(), degree.end());
+  std::vector<double> weights;
+  for (std::size_t e = 0; e < edges.size(); ++e)
+    weights.push_back(uniform(rng, 0.05, 0.9 / max_degree));
+  return Graph(n, edges, weights);
+}
+
+inline PlayerSpec random_player(std::mt19937& rng, const RandomScenarioShape& shape) {
+  PlayerSpec p;
+  p.energy = {uniform(rng, 0.5, 3.0), uniform(rng, 0.5, 2.5)};
+  p.horizon = pick(rng, 1, shape.max_horizon);
+  const int period = pick(rng, 1, p.horizon);
+  const int offset = shape.allow_offsets ? pick(rng, 0, 2) : 0;
+  p.schedule = DecisionSchedule::periodic(period, offset);
+  return p;
+}
+
+inline Scenario random_scenario(std::mt19937& rng, Step steps, const RandomScenarioShape& shape = {}) {
+  Scenario s;
+  s.name = "random";
+  s.path = "random.yaml";
+  s.steps = steps;
+  auto game = std::make_shared<GameSpec>();
+  const int n = pick(rng, shape.min_agents, shape.max_agents);
+  game->graph = random_graph(rng, n, shape.max_edges);
+  game->link = LinkModel::binary(game->graph.edge_count());
+  game->a = 1.0;
+  game->b = pick(rng, 0, 1) == 0 ? 0.0 : 0.5;
+  game->mode = shape.allow_node_mode && pick(rng, 0, 3) == 0 ? AttackMode::node : AttackMode::edge;
+  game->cost_normal = 1.0;
+  game->cost_strong = std::vector<double>{1.5, 2.0, 3.0}[static_cast<std::size_t>(pick(rng, 0, 2))];
+  game->cost_recover = uniform(rng, 0.5, 1.5);
+  game->players[0] = random_player(rng, shape);
+  game->players[1] = random_player(rng, shape);
+  s.x0 = State(n, 1);
+  for (int i = 0; i < n; ++i) s.x0(i, 0) = static_cast<double>(pick(rng, 0, 9));
+  s.game = game;
+  s.attacker.strategy = StrategyKind::rolling_horizon;
+  s.defender.strategy = StrategyKind::rolling_horizon;
+  return s;
+}
+
+}  // namespace jamsim::testing

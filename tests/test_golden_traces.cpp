@@ -1,0 +1,126 @@
+// Golden traces: every shipped scenario's trace, byte for byte, against tests/golden/traces/;
+// and the paper's two cases step by step against MODEL.md's own sequences (tests/golden/model/).
+// To regenerate the traces on purpose after a deliberate change of behaviour or format:
+//   JAMSIM_REGENERATE_GOLDEN=1 build/tests/test_golden_traces   (then review the git diff)
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "support/trace_lines.hpp"
+
+namespace jamsim {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const fs::path kRoot = JAMSIM_SOURCE_DIR;
+
+std::vector<std::string> read_lines(const fs::path& p) {
+  std::ifstream in(p);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// A shipped scenario run as `jamsim run scenarios/NAME.yaml` from the repository root would be.
+testing::MemoryRun run_shipped(const std::string& name) {
+  Scenario s = load_scenario((kRoot / "scenarios" / (name + ".yaml")).string());
+  s.path = "scenarios/" + name + ".yaml";
+  RunOptions options;
+  options.command = "jamsim run " + s.path;
+  return testing::run_in_memory(s, options);
+}
+
+class ShippedScenario : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedScenario, TraceMatchesGolden) {
+  const std::string name = GetParam();
+  const auto run = run_shipped(name);
+  const fs::path golden = kRoot / "tests" / "golden" / "traces" / (name + ".trace.jsonl");
+  if (std::getenv("JAMSIM_REGENERATE_GOLDEN") != nullptr) {
+    std::ofstream out(golden);
+    for (const std::string& line : run.lines) out << line << "\n";
+    GTEST_SKIP() << "regenerated " << golden;
+  }
+  ASSERT_TRUE(fs::exists(golden)) << golden << " is missing; regenerate on purpose";
+  const auto expected = read_lines(golden);
+  ASSERT_EQ(run.lines.size(), expected.size()) << name;
+  for (std::size_t i = 0; i < expected.size(); ++i) ASSERT_EQ(run.lines[i], expected[i]) << name << " line " << i + 1;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedScenario,
+                         ::testing::Values("paper-case-1", "paper-case-2", "paper-case-1-costly-strong",
+                                           "mirror-defender-longer", "offsets", "explicit-schedule",
+                                           "node-attack-fig2", "scripted-waste", "scripted-node-mode"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& c : n)
+                             if (c == '-') c = '_';
+                           return n;
+                         });
+
+TEST(ShippedScenarios, EveryScenarioFileHasAGoldenTrace) {
+  for (const auto& entry : fs::directory_iterator(kRoot / "scenarios")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const auto golden = kRoot / "tests" / "golden" / "traces" / (entry.path().stem().string() + ".trace.jsonl");
+    EXPECT_TRUE(fs::exists(golden)) << entry.path() << " has no golden trace";
+  }
+}
+
+class ModelSequence : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ModelSequence, PaperCaseFollowsModelStepByStep) {
+  const std::string name = GetParam();
+  const auto run = run_shipped(name);
+  const auto steps = run.of_type("step");
+  const auto expected = read_lines(kRoot / "tests" / "golden" / "model" / (name + ".steps.jsonl"));
+  ASSERT_EQ(expected.size(), steps.size() + 1) << "one line per step and a summary";
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const json e = json::parse(expected[k]);
+    const json& s = steps[k];
+    for (const char* key : {"normal", "strong", "recover", "active"}) ASSERT_EQ(s[key], e[key]) << key << " at k=" << k;
+    for (std::size_t i = 0; i < e["x"].size(); ++i)
+      ASSERT_NEAR(s["x"][i].get<double>(), e["x"][i].get<double>(), 1e-12) << "x at k=" << k;
+    for (const char* key : {"spent_A", "spent_D", "wasted_D"})
+      ASSERT_NEAR(s[key].get<double>(), e[key].get<double>(), 1e-12) << key << " at k=" << k;
+  }
+  const json summary = json::parse(expected.back());
+  EXPECT_EQ(run.summary.clusters.size(), summary["clusters"].get<std::size_t>());
+  EXPECT_EQ(run.summary.state_groups.size(), summary["state_groups"].get<std::size_t>());
+  EXPECT_NEAR(run.summary.wasted_defender, summary["wasted_D"].get<double>(), 1e-12);
+}
+
+INSTANTIATE_TEST_SUITE_P(PaperCases, ModelSequence, ::testing::Values("paper-case-1", "paper-case-2"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& c : n)
+                             if (c == '-') c = '_';
+                           return n;
+                         });
+
+TEST(Determinism, SameScenarioSameBinarySameBytes) {
+  for (const std::string name : {"paper-case-1", "node-attack-fig2", "scripted-waste"}) {
+    const auto first = run_shipped(name);
+    const auto second = run_shipped(name);
+    EXPECT_EQ(first.lines, second.lines) << name;
+  }
+}
+
+TEST(Determinism, SimulationsSideBySideDoNotInterfere) {
+  // Two runs interleaved in one process: the kernel is an object, not a global.
+  Scenario a = load_scenario((kRoot / "scenarios" / "paper-case-1.yaml").string());
+  Scenario b = load_scenario((kRoot / "scenarios" / "paper-case-2.yaml").string());
+  const auto a1 = testing::run_in_memory(a);
+  const auto b1 = testing::run_in_memory(b);
+  const auto a2 = testing::run_in_memory(a);
+  EXPECT_EQ(a1.lines, a2.lines);
+  EXPECT_NE(a1.lines, b1.lines);
+}
+
+}  // namespace
+}  // namespace jamsim
