@@ -5,5 +5,5 @@ add_library(jamsim_players
   jam_game.cpp
   rolling_horizon.cpp
 )
-target_link_libraries(jamsim_players PUBLIC jamsim_agents jamsim_kernel Boost::boost Threads::Threads
+target_link_libraries(jamsim_players PUBLIC jamsim_agents jamsim_kernel Boost::boost Threads::Threads spdlog::spdlog
                       PRIVATE jamsim_warnings)

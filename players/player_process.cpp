@@ -128,6 +128,9 @@ void PlayerProcess::decide(Step k, Kernel& kernel) {
                     -1.0};
   if (timings_)
     made.elapsed_ms = std::chrono::duration<double, std::milli>(stopped - started).count();
+  if (log_ != nullptr && log_->should_log(spdlog::level::debug))
+    log_->debug("k={} {} decided with {}: {} steps committed, value {}, {} nodes", k, to_string(role_),
+                strategy_->name(), steps, plan.has_value ? plan.value : 0.0, plan.nodes);
   kernel.publish(id_, k, decide_phase(), std::move(made));
   if (const auto next = schedule.next_after(k))
     kernel.send(id_, id_, *next, decide_phase(), DecisionDue{role_});

@@ -8,6 +8,8 @@
 #include <memory>
 #include <optional>
 
+#include <spdlog/spdlog.h>
+
 #include "players/energy.hpp"
 #include "players/snapshot.hpp"
 #include "sim/kernel.hpp"
@@ -24,6 +26,8 @@ class PlayerProcess : public Process {
   void start(Kernel& kernel) override;
   void handle(const Event& event, Kernel& kernel) override;
 
+  // Decisions are logged at debug level; without a logger nothing is logged.
+  void set_logger(std::shared_ptr<spdlog::logger> log) { log_ = std::move(log); }
   Role role() const { return role_; }
   const EnergyAccount& account() const { return account_; }
 
@@ -51,6 +55,7 @@ class PlayerProcess : public Process {
   std::shared_ptr<const GameSpec> spec_;
   std::unique_ptr<Strategy> strategy_;
   bool timings_;
+  std::shared_ptr<spdlog::logger> log_;
   EnergyAccount account_;
   ProcessId id_ = kBroadcast;
 

@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <spdlog/sinks/ostream_sink.h>
+#include <spdlog/spdlog.h>
+
 #include <memory>
 
 #include "players/rolling_horizon.hpp"
@@ -54,8 +57,13 @@ int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err) {
     err << cmd.scenario << ": " << e.what() << "\n";
     return kExitBadInput;
   }
-  if (cmd.verbosity >= 0)
-    for (const std::string& w : scenario.warnings) err << cmd.scenario << ": warning: " << w << "\n";
+  // Log messages go to the error stream handed in, so tests capture them like a terminal would.
+  auto log = std::make_shared<spdlog::logger>(
+      "jamsim", std::make_shared<spdlog::sinks::ostream_sink_mt>(err, /*force_flush=*/true));
+  log->set_pattern("%v");
+  log->set_level(cmd.verbosity < 0 ? spdlog::level::err
+                                   : (cmd.verbosity > 0 ? spdlog::level::debug : spdlog::level::info));
+  for (const std::string& w : scenario.warnings) log->warn("{}: warning: {}", cmd.scenario, w);
 
   std::unique_ptr<FileLineWriter> trace;
   std::unique_ptr<FileLineWriter> series;
@@ -73,6 +81,7 @@ int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err) {
   options.timings = cmd.timings;
   options.progress = cmd.verbosity >= 0;
   options.command = cmd.command_line;
+  options.log = log;
   RunSummary summary;
   try {
     summary = run_simulation(scenario, options, trace.get(), series.get());

@@ -99,6 +99,8 @@ RunSummary run_simulation(const Scenario& s, const RunOptions& options, LineWrit
   DefenderProcess defender(s.game, s.x0, make_strategy(s, Role::defender), options.timings);
   Recorder recorder(s, steps, TraceHeader{options.command}, trace, series);
   ProgressProcess progress(steps);
+  attacker.set_logger(options.log);
+  defender.set_logger(options.log);
   links.attach(kernel);
   swarm.attach(kernel);
   attacker.attach(kernel);

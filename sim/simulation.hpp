@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <spdlog/spdlog.h>
+
 #include "sim/line_writer.hpp"
 #include "sim/recorder.hpp"
 #include "sim/scenario.hpp"
@@ -24,6 +26,7 @@ struct RunOptions {
   bool timings = false;       // wall time in decision events (traces then differ run to run)
   bool progress = false;      // a progress line on stderr for long runs
   std::string command;        // recorded in the trace header
+  std::shared_ptr<spdlog::logger> log;  // optional: decisions at debug level, progress at info
 };
 
 // Throws UnsupportedError before anything runs when a strategy is not built yet, or when a
