@@ -36,6 +36,14 @@ testing::MemoryRun run_shipped(const std::string& name) {
   return testing::run_in_memory(s, options);
 }
 
+// gtest names may not contain '-'.
+std::string test_name(const ::testing::TestParamInfo<std::string>& param) {
+  std::string n = param.param;
+  for (char& c : n)
+    if (c == '-') c = '_';
+  return n;
+}
+
 class ShippedScenario : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedScenario, TraceMatchesGolden) {
@@ -57,12 +65,7 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedScenario,
                          ::testing::Values("paper-case-1", "paper-case-2", "paper-case-1-costly-strong",
                                            "mirror-defender-longer", "offsets", "explicit-schedule",
                                            "node-attack-fig2", "scripted-waste", "scripted-node-mode"),
-                         [](const auto& info) {
-                           std::string n = info.param;
-                           for (char& c : n)
-                             if (c == '-') c = '_';
-                           return n;
-                         });
+                         test_name);
 
 TEST(ShippedScenarios, EveryScenarioFileHasAGoldenTrace) {
   for (const auto& entry : fs::directory_iterator(kRoot / "scenarios")) {
@@ -96,12 +99,7 @@ TEST_P(ModelSequence, PaperCaseFollowsModelStepByStep) {
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperCases, ModelSequence, ::testing::Values("paper-case-1", "paper-case-2"),
-                         [](const auto& info) {
-                           std::string n = info.param;
-                           for (char& c : n)
-                             if (c == '-') c = '_';
-                           return n;
-                         });
+                         test_name);
 
 TEST(Determinism, SameScenarioSameBinarySameBytes) {
   for (const std::string name : {"paper-case-1", "node-attack-fig2", "scripted-waste"}) {
