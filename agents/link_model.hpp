@@ -70,7 +70,7 @@ class LinkModel {
   double tx_power(bool boosted) const;
 
   // One line per jamming level saying whether it takes links down and whether a boost restores
-  // them, e.g. "normal: down; a boost restores 3/3 edges".
+  // them, e.g. "normal: 3/3 edges down; a boost restores 3/3".
   std::vector<std::string> describe() const;
   const SinrParams& sinr_params() const { return params_; }
 

@@ -6,6 +6,7 @@
 #include <spdlog/sinks/ostream_sink.h>
 #include <spdlog/spdlog.h>
 
+#include <cstdio>
 #include <memory>
 
 #include "players/rolling_horizon.hpp"
@@ -69,9 +70,14 @@ int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err) {
   std::unique_ptr<FileLineWriter> series;
   const std::string trace_path = cmd.trace.empty() ? scenario.name + ".trace.jsonl" : cmd.trace;
   try {
-    if (!cmd.no_trace) trace = std::make_unique<FileLineWriter>(trace_path);
+    // The series first: if either cannot be opened, no trace file is left behind half-made.
     if (!cmd.series.empty()) series = std::make_unique<FileLineWriter>(cmd.series);
+    if (!cmd.no_trace) trace = std::make_unique<FileLineWriter>(trace_path);
   } catch (const std::exception& e) {
+    if (series != nullptr && cmd.series != "-") {
+      series.reset();
+      std::remove(cmd.series.c_str());
+    }
     err << e.what() << "\n";
     return kExitBadInput;
   }
