@@ -13,9 +13,7 @@ struct Action {
   Mask normal_nodes = 0;  // node mode only
   Mask strong_nodes = 0;  // node mode only
 
-  bool empty() const {
-    return (normal | strong | recover | normal_nodes | strong_nodes) == 0;
-  }
+  bool empty() const { return (normal | strong | recover | normal_nodes | strong_nodes) == 0; }
   friend bool operator==(const Action&, const Action&) = default;
 };
 

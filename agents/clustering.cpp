@@ -6,7 +6,8 @@
 
 namespace jamsim {
 
-std::vector<std::vector<int>> union_clusters(const Graph& graph, const std::vector<Mask>& active_sets) {
+std::vector<std::vector<int>> union_clusters(const Graph& graph,
+                                             const std::vector<Mask>& active_sets) {
   Mask all = 0;
   for (const Mask m : active_sets) all |= m;
   return graph.components(all);

@@ -12,8 +12,9 @@ Graph::Graph(int agents, std::vector<Edge> edges, std::vector<double> weights)
     : n_(agents), edges_(std::move(edges)), weights_(std::move(weights)) {
   if (n_ < 1) throw std::invalid_argument("a graph needs at least one agent");
   if (edges_.size() > static_cast<std::size_t>(kMaxMaskBits))
-    throw std::invalid_argument("jamsim keeps edge sets in 64-bit masks: at most 64 edges (this graph has " +
-                                std::to_string(edges_.size()) + ")");
+    throw std::invalid_argument(
+        "jamsim keeps edge sets in 64-bit masks: at most 64 edges (this graph has " +
+        std::to_string(edges_.size()) + ")");
   if (weights_.size() != edges_.size())
     throw std::invalid_argument("one weight per edge is required");
   incident_.assign(static_cast<std::size_t>(n_), 0);

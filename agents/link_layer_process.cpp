@@ -8,7 +8,9 @@ void LinkLayerProcess::attach(Kernel& kernel) {
   kernel.subscribe<RecoveryChanged>(id_);
 }
 
-void LinkLayerProcess::start(Kernel& kernel) { kernel.send(id_, id_, 0, Phase::settle, SettleDue{}); }
+void LinkLayerProcess::start(Kernel& kernel) {
+  kernel.send(id_, id_, 0, Phase::settle, SettleDue{});
+}
 
 void LinkLayerProcess::handle(const Event& event, Kernel& kernel) {
   if (const auto* jam = std::get_if<JamChanged>(&event.payload)) {
@@ -18,7 +20,8 @@ void LinkLayerProcess::handle(const Event& event, Kernel& kernel) {
   } else if (std::holds_alternative<SettleDue>(event.payload)) {
     Mask active = 0;
     for (int e = 0; e < model_.edges(); ++e)
-      if (model_.is_up(e, level_[static_cast<std::size_t>(e)], boosted_[static_cast<std::size_t>(e)]))
+      if (model_.is_up(e, level_[static_cast<std::size_t>(e)],
+                       boosted_[static_cast<std::size_t>(e)]))
         active |= bit(e);
     const Step k = event.key.step;
     kernel.publish(id_, k, Phase::settle, LinksSettled{k, active});

@@ -22,14 +22,17 @@ LinkModel::LinkModel(Kind kind, int edges, SinrParams params)
   tabulate();
 }
 
-LinkModel LinkModel::binary(int edges) { return LinkModel(Kind::binary, edges, SinrParams{}); }
+LinkModel LinkModel::binary(int edges) {
+  return LinkModel(Kind::binary, edges, SinrParams{});
+}
 
 LinkModel LinkModel::sinr(const SinrParams& params, int edges) {
   auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
   if (!positive(params.noise) || !positive(params.tx_power) || !positive(params.boost_power) ||
       !positive(params.threshold) || !std::isfinite(params.jam_normal) ||
       !std::isfinite(params.jam_strong) || params.jam_normal < 0.0 || params.jam_strong < 0.0)
-    throw std::invalid_argument("SINR parameters must be finite, powers non-negative, noise and threshold positive");
+    throw std::invalid_argument(
+        "SINR parameters must be finite, powers non-negative, noise and threshold positive");
   for (const auto* list : {&params.gains, &params.jam_gains}) {
     if (!list->empty() && list->size() != static_cast<std::size_t>(edges))
       throw std::invalid_argument("per-edge gains need one value per edge");
@@ -80,9 +83,9 @@ void LinkModel::tabulate() {
         if (is_up(e, static_cast<JamLevel>(level), b == 1)) up |= bit(e);
       up_[static_cast<std::size_t>(level)][static_cast<std::size_t>(b)] = up;
     }
-    recoverable_[static_cast<std::size_t>(level)] =
-        ~up_[static_cast<std::size_t>(level)][0] & up_[static_cast<std::size_t>(level)][1] &
-        low_bits(edges_);
+    recoverable_[static_cast<std::size_t>(level)] = ~up_[static_cast<std::size_t>(level)][0] &
+                                                    up_[static_cast<std::size_t>(level)][1] &
+                                                    low_bits(edges_);
   }
 }
 
@@ -97,8 +100,9 @@ std::vector<std::string> LinkModel::describe() const {
     if (down == 0) {
       line += "no edge goes down";
     } else {
-      line += std::to_string(down) + "/" + std::to_string(edges_) + " edges down; a boost restores " +
-              std::to_string(restored) + "/" + std::to_string(down);
+      line += std::to_string(down) + "/" + std::to_string(edges_) +
+              " edges down; a boost restores " + std::to_string(restored) + "/" +
+              std::to_string(down);
     }
     lines.push_back(line);
   }

@@ -13,11 +13,17 @@ using Mask = std::uint64_t;
 // Masks are 64-bit words: scenarios with more edges (or nodes, in node mode) are refused at load.
 inline constexpr int kMaxMaskBits = 64;
 
-inline int popcount(Mask m) { return std::popcount(m); }
+inline int popcount(Mask m) {
+  return std::popcount(m);
+}
 
-inline Mask bit(int i) { return Mask{1} << i; }
+inline Mask bit(int i) {
+  return Mask{1} << i;
+}
 
-inline Mask low_bits(int count) { return count >= 64 ? ~Mask{0} : (Mask{1} << count) - 1; }
+inline Mask low_bits(int count) {
+  return count >= 64 ? ~Mask{0} : (Mask{1} << count) - 1;
+}
 
 template <class F>
 void for_each_bit(Mask m, F&& f) {

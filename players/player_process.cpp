@@ -86,16 +86,17 @@ void PlayerProcess::check_plan(const Plan& plan, Step k, std::size_t steps) cons
     const Action& a = plan.actions[i];
     const Step t = k + static_cast<Step>(i);
     const bool attacker = role_ == Role::attacker;
-    const bool bad_sets = attacker ? ((a.normal | a.strong) & ~edges) != 0 || (a.normal & a.strong) != 0 ||
-                                         a.recover != 0 || ((a.normal_nodes | a.strong_nodes) & ~nodes) != 0
+    const bool bad_sets = attacker ? ((a.normal | a.strong) & ~edges) != 0 ||
+                                         (a.normal & a.strong) != 0 || a.recover != 0 ||
+                                         ((a.normal_nodes | a.strong_nodes) & ~nodes) != 0
                                    : (a.recover & ~edges) != 0 || (a.normal | a.strong) != 0;
     if (bad_sets)
-      throw std::logic_error(std::string(strategy_->name()) + " planned an invalid action for step " +
-                             std::to_string(t));
+      throw std::logic_error(std::string(strategy_->name()) +
+                             " planned an invalid action for step " + std::to_string(t));
     const double cost = game().cost(role_, a);
     if (!game().player(role_).energy.affordable(spent, t, cost))
-      throw std::logic_error(std::string(strategy_->name()) + " planned an unaffordable action for step " +
-                             std::to_string(t));
+      throw std::logic_error(std::string(strategy_->name()) +
+                             " planned an unaffordable action for step " + std::to_string(t));
     spent += cost;
   }
 }
@@ -129,8 +130,9 @@ void PlayerProcess::decide(Step k, Kernel& kernel) {
   if (timings_)
     made.elapsed_ms = std::chrono::duration<double, std::milli>(stopped - started).count();
   if (log_ != nullptr && log_->should_log(spdlog::level::debug))
-    log_->debug("k={} {} decided with {}: {} steps committed, value {}, {} nodes", k, to_string(role_),
-                strategy_->name(), steps, plan.has_value ? plan.value : 0.0, plan.nodes);
+    log_->debug("k={} {} decided with {}: {} steps committed, value {}, {} nodes", k,
+                to_string(role_), strategy_->name(), steps, plan.has_value ? plan.value : 0.0,
+                plan.nodes);
   kernel.publish(id_, k, decide_phase(), std::move(made));
   if (const auto next = schedule.next_after(k))
     kernel.send(id_, id_, *next, decide_phase(), DecisionDue{role_});
@@ -145,9 +147,9 @@ void PlayerProcess::act(Step k, Kernel& kernel) {
   const double cost = game().cost(role_, action);
   account_.charge(k, cost);
   apply(action, k, kernel);
-  kernel.publish(id_, k, act_phase(),
-                 ActionTaken{role_, k, action, cost, account_.spent(), account_.supply(k),
-                             account_.wasted()});
+  kernel.publish(
+      id_, k, act_phase(),
+      ActionTaken{role_, k, action, cost, account_.spent(), account_.supply(k), account_.wasted()});
   kernel.send(id_, id_, k + 1, act_phase(), ActDue{role_});
 }
 

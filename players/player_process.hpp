@@ -37,7 +37,9 @@ class PlayerProcess : public Process {
 
   const GameSpec& game() const { return *spec_; }
   ProcessId id() const { return id_; }
-  Phase act_phase() const { return role_ == Role::attacker ? Phase::attacker_act : Phase::defender_act; }
+  Phase act_phase() const {
+    return role_ == Role::attacker ? Phase::attacker_act : Phase::defender_act;
+  }
   EnergyAccount& account() { return account_; }
   // The attacker's action of the current step, as this process last saw it.
   const std::optional<Action>& attacker_now() const { return attacker_now_; }
@@ -71,8 +73,8 @@ class PlayerProcess : public Process {
 
 class AttackerProcess final : public PlayerProcess {
  public:
-  AttackerProcess(std::shared_ptr<const GameSpec> spec, State x0, std::unique_ptr<Strategy> strategy,
-                  bool timings);
+  AttackerProcess(std::shared_ptr<const GameSpec> spec, State x0,
+                  std::unique_ptr<Strategy> strategy, bool timings);
 
  private:
   void apply(const Action& action, Step k, Kernel& kernel) override;
@@ -81,8 +83,8 @@ class AttackerProcess final : public PlayerProcess {
 
 class DefenderProcess final : public PlayerProcess {
  public:
-  DefenderProcess(std::shared_ptr<const GameSpec> spec, State x0, std::unique_ptr<Strategy> strategy,
-                  bool timings);
+  DefenderProcess(std::shared_ptr<const GameSpec> spec, State x0,
+                  std::unique_ptr<Strategy> strategy, bool timings);
 
  private:
   void apply(const Action& action, Step k, Kernel& kernel) override;

@@ -11,7 +11,8 @@ namespace jamsim {
 
 class ScriptedStrategy final : public Strategy {
  public:
-  explicit ScriptedStrategy(std::vector<std::pair<Step, Action>> script) : script_(std::move(script)) {}
+  explicit ScriptedStrategy(std::vector<std::pair<Step, Action>> script)
+      : script_(std::move(script)) {}
   const char* name() const override { return "scripted"; }
   Plan decide(const Snapshot& snapshot, int steps) override;
 

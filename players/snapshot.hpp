@@ -15,8 +15,8 @@ namespace jamsim {
 struct Snapshot {
   Role who = Role::attacker;
   Step k = 0;
-  State x;                           // X[k]
-  std::array<double, 2> spent{};     // both players' energy spent at steps 0..k-1
+  State x;                        // X[k]
+  std::array<double, 2> spent{};  // both players' energy spent at steps 0..k-1
   // The opponent's actions committed at decisions before k, for steps >= k, ascending by step.
   // Steps missing here (before its first decision, after its last commitment) are empty.
   std::vector<std::pair<Step, Action>> opponent_commitments;

@@ -31,7 +31,8 @@ inline std::size_t choose(const std::vector<Candidate>& c, bool maximise, bool r
   int best_count = -1;
   for (const Candidate& x : c) {
     if (!ties(x.value, best)) continue;
-    if (best_count < 0 || (rich ? x.count > best_count : x.count < best_count)) best_count = x.count;
+    if (best_count < 0 || (rich ? x.count > best_count : x.count < best_count))
+      best_count = x.count;
   }
   double best_cost = 0.0;
   bool have_cost = false;

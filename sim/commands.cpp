@@ -31,7 +31,8 @@ std::string state_text(const State& x) {
       out += fmt::format("{:.6g}", x(i, 0));
     } else {
       out += "(";
-      for (Eigen::Index c = 0; c < x.cols(); ++c) out += fmt::format("{}{:.6g}", c ? ", " : "", x(i, c));
+      for (Eigen::Index c = 0; c < x.cols(); ++c)
+        out += fmt::format("{}{:.6g}", c ? ", " : "", x(i, c));
       out += ")";
     }
   }
@@ -62,8 +63,9 @@ int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err) {
   auto log = std::make_shared<spdlog::logger>(
       "jamsim", std::make_shared<spdlog::sinks::ostream_sink_mt>(err, /*force_flush=*/true));
   log->set_pattern("%v");
-  log->set_level(cmd.verbosity < 0 ? spdlog::level::err
-                                   : (cmd.verbosity > 0 ? spdlog::level::debug : spdlog::level::info));
+  log->set_level(cmd.verbosity < 0
+                     ? spdlog::level::err
+                     : (cmd.verbosity > 0 ? spdlog::level::debug : spdlog::level::info));
   for (const std::string& w : scenario.warnings) log->warn("{}: warning: {}", cmd.scenario, w);
 
   std::unique_ptr<FileLineWriter> trace;
@@ -101,11 +103,13 @@ int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err) {
   if (cmd.verbosity < 0) return kExitOk;
   out << fmt::format("{}: {} steps\n", scenario.name, summary.steps);
   out << fmt::format("clusters: {} {}\n", summary.clusters.size(), members(summary.clusters));
-  out << fmt::format("state groups: {} {}\n", summary.state_groups.size(), members(summary.state_groups));
+  out << fmt::format("state groups: {} {}\n", summary.state_groups.size(),
+                     members(summary.state_groups));
   out << "final states: " << state_text(summary.x_final) << "\n";
   out << fmt::format("energy: attacker spent {:g}, defender spent {:g}, defender wasted {:g}\n",
                      summary.spent[0], summary.spent[1], summary.wasted_defender);
-  out << fmt::format("decisions: attacker {}, defender {}\n", summary.decisions[0], summary.decisions[1]);
+  out << fmt::format("decisions: attacker {}, defender {}\n", summary.decisions[0],
+                     summary.decisions[1]);
   if (cmd.verbosity > 0 || !cmd.no_trace)
     if (!cmd.no_trace && trace_path != "-") out << "trace: " << trace_path << "\n";
   if (!cmd.series.empty() && cmd.series != "-") out << "series: " << cmd.series << "\n";
@@ -117,8 +121,8 @@ int validate_command(const std::string& path, std::ostream& out, std::ostream& e
     const Scenario s = load_scenario(path);
     check_runnable(s, s.steps);
     const GameSpec& g = *s.game;
-    out << fmt::format("{}: ok: {} agents, {} edges, d = {}, {} steps, {} mode\n", path, g.graph.agents(),
-                       g.graph.edge_count(), s.x0.cols(), s.steps,
+    out << fmt::format("{}: ok: {} agents, {} edges, d = {}, {} steps, {} mode\n", path,
+                       g.graph.agents(), g.graph.edge_count(), s.x0.cols(), s.steps,
                        g.mode == AttackMode::node ? "node" : "edge");
     for (const Role r : {Role::attacker, Role::defender})
       out << fmt::format("  {}: {}, horizon {}\n", to_string(r), to_string(s.player(r).strategy),

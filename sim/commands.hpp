@@ -17,12 +17,12 @@ inline constexpr int kExitBadInput = 2;
 
 struct RunCommand {
   std::string scenario;
-  std::string trace;   // empty: <scenario name>.trace.jsonl; "-": standard output
+  std::string trace;  // empty: <scenario name>.trace.jsonl; "-": standard output
   bool no_trace = false;
   std::string series;  // empty: none
   std::optional<Step> steps;
   bool timings = false;
-  int verbosity = 0;   // -1 quiet, 0 normal, 1 verbose
+  int verbosity = 0;  // -1 quiet, 0 normal, 1 verbose
   std::string command_line;
 };
 int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err);

@@ -66,7 +66,8 @@ int trace_command(const TraceCommand& cmd, std::ostream& out, std::ostream& err)
       if (type == "error") errors.push_back(j.value("message", ""));
       continue;
     }
-    if (!cmd.types.empty() && std::find(cmd.types.begin(), cmd.types.end(), type) == cmd.types.end())
+    if (!cmd.types.empty() &&
+        std::find(cmd.types.begin(), cmd.types.end(), type) == cmd.types.end())
       continue;
     if (cmd.player) {
       const auto who = player_of(j);
@@ -86,12 +87,14 @@ int trace_command(const TraceCommand& cmd, std::ostream& out, std::ostream& err)
   for (const std::string who : {"attacker", "defender"}) {
     const std::string spent_key = who == "attacker" ? "spent_A" : "spent_D";
     const double spent = last_step.is_null() ? 0.0 : last_step.value(spent_key, 0.0);
-    out << fmt::format("{}: {} decisions, {} tree nodes, spent {:g}", who, decisions[who], nodes[who], spent);
+    out << fmt::format("{}: {} decisions, {} tree nodes, spent {:g}", who, decisions[who],
+                       nodes[who], spent);
     if (who == "defender" && !last_step.is_null())
       out << fmt::format(", wasted {:g}", last_step.value("wasted_D", 0.0));
     out << "\n";
   }
-  if (!last_step.is_null()) out << fmt::format("steps recorded: {}\n", last_step.value("k", Step{-1}) + 1);
+  if (!last_step.is_null())
+    out << fmt::format("steps recorded: {}\n", last_step.value("k", Step{-1}) + 1);
   if (!summary.is_null()) {
     out << fmt::format("clusters: {}  state groups: {}\n", summary.value("clusters", 0),
                        summary.value("state_groups", 0));

@@ -58,19 +58,22 @@ TEST_P(ShippedScenario, TraceMatchesGolden) {
   ASSERT_TRUE(fs::exists(golden)) << golden << " is missing; regenerate on purpose";
   const auto expected = read_lines(golden);
   ASSERT_EQ(run.lines.size(), expected.size()) << name;
-  for (std::size_t i = 0; i < expected.size(); ++i) ASSERT_EQ(run.lines[i], expected[i]) << name << " line " << i + 1;
+  for (std::size_t i = 0; i < expected.size(); ++i)
+    ASSERT_EQ(run.lines[i], expected[i]) << name << " line " << i + 1;
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedScenario,
-                         ::testing::Values("paper-case-1", "paper-case-2", "paper-case-1-costly-strong",
-                                           "mirror-defender-longer", "offsets", "explicit-schedule",
-                                           "node-attack-fig2", "scripted-waste", "scripted-node-mode"),
+                         ::testing::Values("paper-case-1", "paper-case-2",
+                                           "paper-case-1-costly-strong", "mirror-defender-longer",
+                                           "offsets", "explicit-schedule", "node-attack-fig2",
+                                           "scripted-waste", "scripted-node-mode"),
                          test_name);
 
 TEST(ShippedScenarios, EveryScenarioFileHasAGoldenTrace) {
   for (const auto& entry : fs::directory_iterator(kRoot / "scenarios")) {
     if (entry.path().extension() != ".yaml") continue;
-    const auto golden = kRoot / "tests" / "golden" / "traces" / (entry.path().stem().string() + ".trace.jsonl");
+    const auto golden =
+        kRoot / "tests" / "golden" / "traces" / (entry.path().stem().string() + ".trace.jsonl");
     EXPECT_TRUE(fs::exists(golden)) << entry.path() << " has no golden trace";
   }
 }
@@ -86,7 +89,8 @@ TEST_P(ModelSequence, PaperCaseFollowsModelStepByStep) {
   for (std::size_t k = 0; k < steps.size(); ++k) {
     const json e = json::parse(expected[k]);
     const json& s = steps[k];
-    for (const char* key : {"normal", "strong", "recover", "active"}) ASSERT_EQ(s[key], e[key]) << key << " at k=" << k;
+    for (const char* key : {"normal", "strong", "recover", "active"})
+      ASSERT_EQ(s[key], e[key]) << key << " at k=" << k;
     for (std::size_t i = 0; i < e["x"].size(); ++i)
       ASSERT_NEAR(s["x"][i].get<double>(), e["x"][i].get<double>(), 1e-12) << "x at k=" << k;
     for (const char* key : {"spent_A", "spent_D", "wasted_D"})
@@ -98,8 +102,8 @@ TEST_P(ModelSequence, PaperCaseFollowsModelStepByStep) {
   EXPECT_NEAR(run.summary.wasted_defender, summary["wasted_D"].get<double>(), 1e-12);
 }
 
-INSTANTIATE_TEST_SUITE_P(PaperCases, ModelSequence, ::testing::Values("paper-case-1", "paper-case-2"),
-                         test_name);
+INSTANTIATE_TEST_SUITE_P(PaperCases, ModelSequence,
+                         ::testing::Values("paper-case-1", "paper-case-2"), test_name);
 
 TEST(Determinism, SameScenarioSameBinarySameBytes) {
   for (const std::string name : {"paper-case-1", "node-attack-fig2", "scripted-waste"}) {

@@ -19,7 +19,9 @@ using testing::make_snapshot;
 
 const std::vector<double> kX0{1, 2, 4};
 
-Plan decide(const Snapshot& s, int steps = 1) { return RollingHorizonPlanner().plan(s, steps); }
+Plan decide(const Snapshot& s, int steps = 1) {
+  return RollingHorizonPlanner().plan(s, steps);
+}
 
 TEST(PlannerSingleStage, AttackerAloneJamsTheEdgeThatSeparatesMost) {
   GameSetup g;
@@ -57,7 +59,8 @@ TEST(PlannerSingleStage, AttackerSpreadsNormalJamsWhenStrongIsTooDear) {
 TEST(PlannerSingleStage, DefenderRecoversTheEdgeThatJoinsMost) {
   GameSetup g;
   g.defender = {1, 1, 1, 1};
-  const Plan p = decide(make_snapshot(make_game(g), Role::defender, 0, kX0, 0, 0, testing::normal(0b11)));
+  const Plan p =
+      decide(make_snapshot(make_game(g), Role::defender, 0, kX0, 0, 0, testing::normal(0b11)));
   EXPECT_EQ(p.actions[0], testing::recover(0b10));
   EXPECT_DOUBLE_EQ(p.value, -9.5);
 }
@@ -137,7 +140,8 @@ TEST(JamGameRules, AttackerMovesAscendByStrongThenNormalMask) {
   // With 8 of the 10 spent, a budget of 2 leaves out what costs more.
   game.attacker_moves(0, 8.0, moves);
   EXPECT_EQ(moves.size(), 6u);  // empty, N{0}, N{1}, N{0,1}, S{0}, S{1}
-  EXPECT_TRUE(std::all_of(moves.begin(), moves.end(), [](const AttackerMove& m) { return m.cost <= 2.0; }));
+  EXPECT_TRUE(
+      std::all_of(moves.begin(), moves.end(), [](const AttackerMove& m) { return m.cost <= 2.0; }));
 }
 
 TEST(JamGameRules, NodeModeMovesAreNodePairsWithTheirEdges) {
@@ -217,7 +221,8 @@ TEST(PlannerLimits, TheNodeLimitRefusesAnOversizedDecision) {
     FAIL() << "expected PlannerLimitError";
   } catch (const PlannerLimitError& e) {
     EXPECT_NE(std::string(e.what()).find("node_limit = 10"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("attacker decision at k=0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("attacker decision at k=0"), std::string::npos)
+        << e.what();
   }
   EXPECT_GT(tree_size_bound(s), 10.0);
   const Plan p = RollingHorizonPlanner().plan(s, 1);

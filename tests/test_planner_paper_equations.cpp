@@ -62,14 +62,16 @@ class PaperEquations {
   double step3(const Node& n) const {
     const auto moves = attacks(n);
     auto value = [&](const Action& a) {
-      const Mask r = defender_pick(n, a, [&](Mask rr) { return u(n, a, rr); }, true);
+      const Mask r = defender_pick(
+          n, a, [&](Mask rr) { return u(n, a, rr); }, true);
       return u(n, a, r);
     };
     return value(moves[attacker_pick(n, moves, value)].action);
   }
   // Step 2 as the defender sees it (its horizon ends here): D'_2 myopic, A'_2 from -U^D_2.
   Mask d2_prime(const Node& n, const Action& a) const {
-    return defender_pick(n, a, [&](Mask r) { return u(n, a, r); }, true);
+    return defender_pick(
+        n, a, [&](Mask r) { return u(n, a, r); }, true);
   }
   Action a2_prime(const Node& n) const {
     const auto moves = attacks(n);
@@ -137,27 +139,34 @@ Snapshot random_state(std::mt19937& rng, Role who) {
   g.attacker = {testing::uniform(rng, 0.5, 3), testing::uniform(rng, 0.5, 2.5), 3, 1};
   g.defender = {testing::uniform(rng, 0.5, 3), testing::uniform(rng, 0.5, 2), 2, 1};
   g.b = testing::pick(rng, 0, 1) == 0 ? 0.0 : 0.7;
-  g.cost_strong = std::vector<double>{1.5, 2, 3}[static_cast<std::size_t>(testing::pick(rng, 0, 2))];
+  g.cost_strong =
+      std::vector<double>{1.5, 2, 3}[static_cast<std::size_t>(testing::pick(rng, 0, 2))];
   const int n = testing::pick(rng, 3, 4);
   const auto spec = testing::make_game(g, testing::random_graph(rng, n, 4));
   const Step k = testing::pick(rng, 0, 4);
   std::vector<double> x;
   for (int i = 0; i < n; ++i) x.push_back(testing::uniform(rng, -3, 3));
   // Spend some of what was supplied before k, as a run would have.
-  const double sa = testing::uniform(rng, 0, spec->player(Role::attacker).energy.supply(k - 1 < 0 ? 0 : k - 1));
-  const double sd = testing::uniform(rng, 0, spec->player(Role::defender).energy.supply(k - 1 < 0 ? 0 : k - 1));
+  const double sa =
+      testing::uniform(rng, 0, spec->player(Role::attacker).energy.supply(k - 1 < 0 ? 0 : k - 1));
+  const double sd =
+      testing::uniform(rng, 0, spec->player(Role::defender).energy.supply(k - 1 < 0 ? 0 : k - 1));
   Snapshot s = testing::make_snapshot(spec, who, k, x, k == 0 ? 0 : sa, k == 0 ? 0 : sd);
   if (who == Role::defender) {
     // Some affordable attacker move of step k.
     const JamGame game(s);
     std::vector<AttackerMove> moves;
     game.attacker_moves(k, s.spent[0], moves);
-    s.attacker_now = moves[static_cast<std::size_t>(testing::pick(rng, 0, static_cast<int>(moves.size()) - 1))].action;
+    s.attacker_now =
+        moves[static_cast<std::size_t>(testing::pick(rng, 0, static_cast<int>(moves.size()) - 1))]
+            .action;
   }
   return s;
 }
 
-bool close(double u, double v) { return std::abs(u - v) <= 1e-9 * std::max({1.0, std::abs(u), std::abs(v)}); }
+bool close(double u, double v) {
+  return std::abs(u - v) <= 1e-9 * std::max({1.0, std::abs(u), std::abs(v)});
+}
 
 TEST(PaperEquations, AttackerDecisionMatchesThePlannerOnRandomStates) {
   std::mt19937 rng(20240611);

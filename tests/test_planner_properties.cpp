@@ -15,7 +15,9 @@ namespace {
 using nlohmann::json;
 using testing::run_in_memory;
 
-std::vector<int> ints(const json& j) { return j.get<std::vector<int>>(); }
+std::vector<int> ints(const json& j) {
+  return j.get<std::vector<int>>();
+}
 
 Scenario with_same_timing(Scenario s, std::mt19937& rng) {
   auto game = std::make_shared<GameSpec>(*s.game);
@@ -45,8 +47,10 @@ TEST(PlannerProperties, EnergyNeverExceedsSupply) {
   for (int i = 0; i < kScenarios; ++i) {
     const auto run = run_in_memory(testing::random_scenario(rng, kSteps));
     for (const json& step : run.of_type("step")) {
-      ASSERT_LE(step["spent_A"].get<double>(), step["supply_A"].get<double>() + 1e-9) << "scenario " << i;
-      ASSERT_LE(step["spent_D"].get<double>(), step["supply_D"].get<double>() + 1e-9) << "scenario " << i;
+      ASSERT_LE(step["spent_A"].get<double>(), step["supply_A"].get<double>() + 1e-9)
+          << "scenario " << i;
+      ASSERT_LE(step["spent_D"].get<double>(), step["supply_D"].get<double>() + 1e-9)
+          << "scenario " << i;
     }
   }
 }
@@ -73,9 +77,12 @@ TEST(PlannerProperties, EqualTimingMakesBothPlansAgreeAndNothingIsWasted) {
       const json& d = defender.at(k);
       ASSERT_EQ(a["plan"].size(), d["expected"].size());
       for (std::size_t t = 0; t < a["plan"].size(); ++t) {
-        EXPECT_EQ(a["plan"][t]["normal"], d["expected"][t]["normal"]) << "scenario " << i << " k " << k;
-        EXPECT_EQ(a["plan"][t]["strong"], d["expected"][t]["strong"]) << "scenario " << i << " k " << k;
-        EXPECT_EQ(d["plan"][t]["recover"], a["expected"][t]["recover"]) << "scenario " << i << " k " << k;
+        EXPECT_EQ(a["plan"][t]["normal"], d["expected"][t]["normal"])
+            << "scenario " << i << " k " << k;
+        EXPECT_EQ(a["plan"][t]["strong"], d["expected"][t]["strong"])
+            << "scenario " << i << " k " << k;
+        EXPECT_EQ(d["plan"][t]["recover"], a["expected"][t]["recover"])
+            << "scenario " << i << " k " << k;
         ++compared;
       }
     }
@@ -119,7 +126,8 @@ TEST(PlannerProperties, DefenderRecoversOnlyNormallyJammedEdgesWhereItDecides) {
       const Step k = d["k"].get<Step>();
       const auto normal = ints(steps.at(k)["normal"]);
       const std::set<int> jammed(normal.begin(), normal.end());
-      for (const int e : ints(d["plan"][0]["recover"])) EXPECT_TRUE(jammed.count(e)) << "scenario " << i << " k " << k;
+      for (const int e : ints(d["plan"][0]["recover"]))
+        EXPECT_TRUE(jammed.count(e)) << "scenario " << i << " k " << k;
       ++decisions;
     }
   }

@@ -64,7 +64,8 @@ inline PlayerSpec random_player(std::mt19937& rng, const RandomScenarioShape& sh
   return p;
 }
 
-inline Scenario random_scenario(std::mt19937& rng, Step steps, const RandomScenarioShape& shape = {}) {
+inline Scenario random_scenario(std::mt19937& rng, Step steps,
+                                const RandomScenarioShape& shape = {}) {
   Scenario s;
   s.name = "random";
   s.path = "random.yaml";

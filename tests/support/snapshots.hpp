@@ -29,7 +29,9 @@ struct GameSetup {
   AttackMode mode = AttackMode::edge;
 };
 
-inline Graph path3() { return Graph(3, {{0, 1}, {1, 2}}, {0.25, 0.25}); }
+inline Graph path3() {
+  return Graph(3, {{0, 1}, {1, 2}}, {0.25, 0.25});
+}
 
 inline std::shared_ptr<const GameSpec> make_game(const GameSetup& g, Graph graph = path3()) {
   auto spec = std::make_shared<GameSpec>();
