@@ -5,5 +5,6 @@ add_library(jamsim_agents
   swarm_process.cpp
   link_layer_process.cpp
   clustering.cpp
+  connectivity.cpp
 )
 target_link_libraries(jamsim_agents PUBLIC jamsim_kernel Eigen3::Eigen PRIVATE jamsim_warnings)

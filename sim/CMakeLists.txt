@@ -10,6 +10,7 @@ add_library(jamsim_sim
   simulation.cpp
   trace_reader.cpp
   commands.cpp
+  analyze.cpp
 )
 target_link_libraries(jamsim_sim
   PUBLIC jamsim_players jamsim_agents jamsim_kernel nlohmann_json::nlohmann_json spdlog::spdlog

@@ -1,8 +1,9 @@
-// The jamsim command line: run, validate, trace (and, as they land, analyze).
+// The jamsim command line: run, validate, trace, analyze.
 #include <CLI/CLI.hpp>
 
 #include <iostream>
 
+#include "sim/analyze.hpp"
 #include "sim/commands.hpp"
 #include "sim/version.hpp"
 
@@ -46,6 +47,13 @@ int main(int argc, char** argv) {
   auto* to_opt = trace_cmd->add_option("--to", to, "last step to keep");
   trace_cmd->add_flag("--summary", trace.summary, "decision counts, energy, waste and clusters");
 
+  jamsim::AnalyzeCommand analyze;
+  auto* analyze_cmd =
+      app.add_subcommand("analyze", "relate a scenario, and a run's trace, to the paper's theory");
+  analyze_cmd->add_option("scenario", analyze.scenario, "scenario YAML file")->required();
+  analyze_cmd->add_option("--trace", analyze.trace, "trace of a run of this scenario (JSON Lines)");
+  analyze_cmd->add_flag("--json", analyze.json, "print a JSON document instead of the report");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -66,6 +74,7 @@ int main(int argc, char** argv) {
       if (*to_opt) trace.to = to;
       return jamsim::trace_command(trace, std::cout, std::cerr);
     }
+    if (*analyze_cmd) return jamsim::analyze_command(analyze, std::cout, std::cerr);
   } catch (const std::exception& e) {
     std::cerr << "jamsim: internal error: " << e.what() << "\n";
     return jamsim::kExitInternal;
