@@ -37,7 +37,7 @@ int fits(double budget, double unit) {
 }  // namespace
 
 JamGame::JamGame(const Snapshot& s)
-    : spec_(s.spec.get()), who_(s.who), k_(s.k), known_(s.opponent_commitments),
+    : spec_(s.spec), who_(s.who), k_(s.k), known_(s.opponent_commitments),
       attacker_now_(s.attacker_now) {
   const GameSpec& g = *spec_;
   end_ = k_ + g.player(who_).horizon - 1;

@@ -64,7 +64,8 @@ class JamGame {
  private:
   void build_attacker_moves(double budget);
 
-  const GameSpec* spec_;
+  // Shared, so a game outlives the snapshot it was built from.
+  std::shared_ptr<const GameSpec> spec_;
   Role who_;
   Step k_;
   Step end_;
