@@ -8,6 +8,9 @@ add_library(jamsim_sim
   scenario_loader.cpp
   recorder.cpp
   simulation.cpp
+  peer_link.cpp
+  cosim_session.cpp
+  external_swarm.cpp
   trace_reader.cpp
   commands.cpp
   analyze.cpp

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "players/peer_channel.hpp"
 #include "players/rolling_horizon.hpp"
 #include "sim/input_error.hpp"
 #include "sim/simulation.hpp"
@@ -95,6 +96,10 @@ int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err) {
     summary = run_simulation(scenario, options, trace.get(), series.get());
   } catch (const PlannerLimitError& e) {
     err << cmd.scenario << ": planner.node_limit: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const PeerError& e) {
+    // A peer's bad or missing reply is bad input from outside jamsim, not an internal fault.
+    err << cmd.scenario << ": " << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
     err << cmd.scenario << ": internal error: " << e.what() << "\n";

@@ -80,8 +80,21 @@ struct SwarmUpdated {
   int components;
 };
 
+// Co-simulation (docs/protocol.md): an external peer joined, or a player fell back to its
+// fallback strategy. Broadcast, it is a `peer` trace event; sent by the co-simulation session to
+// itself, it is the session's join timer (so the join runs inside the kernel, where a failure
+// still closes the trace).
+struct PeerEvent {
+  std::string peer;      // attacker, defender, swarm
+  std::string event;     // joined, fallback
+  std::string name;      // joined: the name the peer gave in its hello
+  std::string endpoint;  // joined: where it connected
+  std::string fallback;  // fallback: none or rolling-horizon
+  std::string reason;    // fallback: what went wrong
+};
+
 using Payload = std::variant<DecisionDue, ActDue, SettleDue, MeasureDue, JamChanged,
                              RecoveryChanged, ActionTaken, DecisionMade, LinksSettled,
-                             SwarmUpdated>;
+                             SwarmUpdated, PeerEvent>;
 
 }  // namespace jamsim

@@ -110,6 +110,7 @@ void Recorder::attach(Kernel& kernel) {
   kernel.subscribe<DecisionMade>(id_);
   kernel.subscribe<LinksSettled>(id_);
   kernel.subscribe<SwarmUpdated>(id_);
+  kernel.subscribe<PeerEvent>(id_);
 }
 
 void Recorder::write(const std::string& line) {
@@ -217,6 +218,20 @@ void Recorder::handle(const Event& event, Kernel& kernel) {
           current_.z = p.z;
           current_.c = p.c;
           current_.components = p.components;
+        } else if constexpr (std::is_same_v<T, PeerEvent>) {
+          Json j;
+          j["type"] = "peer";
+          j["k"] = event.key.step;
+          j["peer"] = p.peer;
+          j["event"] = p.event;
+          if (p.event == "joined") {
+            j["name"] = p.name;
+            j["endpoint"] = p.endpoint;
+          } else {
+            j["fallback"] = p.fallback;
+            j["reason"] = p.reason;
+          }
+          write(j.dump());
         } else if constexpr (std::is_same_v<T, MeasureDue>) {
           write_step(event.key.step);
           kernel.send(id_, id_, event.key.step + 1, Phase::measure, MeasureDue{});

@@ -16,8 +16,23 @@ enum class StrategyKind { none, scripted, rolling_horizon, external };
 
 const char* to_string(StrategyKind kind);
 
+// Where an external process connects and how long jamsim waits for it (docs/protocol.md).
+struct ExternalPeerConfig {
+  std::string endpoint;        // "tcp://HOST:PORT" or "unix:PATH"; jamsim listens there
+  double join_timeout = 10.0;  // seconds from the start of the run to the peer's hello
+  double reply_timeout = 5.0;  // seconds for each reply (and each write) during the run
+  enum class OnError { abort, fallback };
+  // abort: the first peer error ends the run; fallback: the player goes on with `fallback`.
+  OnError on_error = OnError::abort;
+  enum class Fallback { none, rolling_horizon };
+  Fallback fallback = Fallback::none;
+};
+
+const char* to_string(ExternalPeerConfig::Fallback fallback);
+
 struct PlayerConfig {
   StrategyKind strategy = StrategyKind::none;
+  ExternalPeerConfig external;  // strategy external only
   // Scripted actions as edge masks (node mode: node masks with the edges they jam filled in),
   // ascending by step, at most one per step; unlisted steps do nothing.
   std::vector<std::pair<Step, Action>> script;
@@ -40,6 +55,9 @@ struct Scenario {
   State x0;
   // Graph, link model, utility, mode, costs, energies, schedules and horizons.
   std::shared_ptr<const GameSpec> game;
+  enum class Dynamics { consensus, external };
+  Dynamics dynamics = Dynamics::consensus;
+  ExternalPeerConfig swarm_peer;  // dynamics external only; on_error is always abort
   PlayerConfig attacker;
   PlayerConfig defender;
   PlannerConfig planner;

@@ -44,6 +44,10 @@ const char* to_string(StrategyKind kind) {
   return "?";
 }
 
+const char* to_string(ExternalPeerConfig::Fallback fallback) {
+  return fallback == ExternalPeerConfig::Fallback::rolling_horizon ? "rolling-horizon" : "none";
+}
+
 namespace {
 
 // ---------------------------------------------------------------------------------------------
@@ -466,7 +470,9 @@ class ScenarioParser {
   }
 
   void parse_network(const Val& v) {
-    const Fields net = r_.fields(v, {"agents", "edges", "weights", "x0", "link", "dynamics"});
+    const Fields net =
+        r_.fields(v, {"agents", "edges", "weights", "x0", "link", "dynamics", "endpoint",
+                      "join_timeout", "reply_timeout", "on_error", "fallback"});
     parse_agents(net.require("agents"));
     const Val edges_val = net.require("edges");
     parse_edges(edges_val);
@@ -494,10 +500,49 @@ class ScenarioParser {
     else
       spec_.link = LinkModel::binary(m());
 
-    if (const auto dyn = net.get("dynamics")) {
+    if (const auto dyn = net.get("dynamics"))
       if (r_.word(*dyn, {"consensus", "external"}) == "external")
-        r_.fail(*dyn, "external is not built yet (see the co-simulation issue)");
+        out_.dynamics = Scenario::Dynamics::external;
+    const bool external = out_.dynamics == Scenario::Dynamics::external;
+    for (const char* key : {"endpoint", "join_timeout", "reply_timeout", "on_error", "fallback"}) {
+      const auto x = net.get(key);
+      if (x && !external)
+        r_.fail(x->key_mark, x->path,
+                "only dynamics external takes this key (the swarm here runs consensus)");
     }
+    if (external) {
+      // The run cannot go on without X[k+1], so a swarm peer has no fallback: errors abort.
+      if (const auto fb = net.get("fallback"))
+        r_.fail(fb->key_mark, fb->path,
+                "a swarm peer cannot fall back (every step needs X[k+1] from it); its errors "
+                "always abort the run");
+      out_.swarm_peer = parse_peer(net, false);
+    }
+  }
+
+  // The keys of an external peer (a player's strategy external, or network.dynamics external).
+  ExternalPeerConfig parse_peer(const Fields& f, bool may_fall_back) {
+    ExternalPeerConfig peer;
+    const Val endpoint = f.require("endpoint");
+    check_endpoint(endpoint);
+    peer.endpoint = r_.text(endpoint);
+    if (const auto t = f.get("join_timeout")) peer.join_timeout = r_.positive(*t);
+    if (const auto t = f.get("reply_timeout")) peer.reply_timeout = r_.positive(*t);
+    const auto on_error = f.get("on_error");
+    if (on_error) r_.word(*on_error, {"abort"});
+    if (!may_fall_back) return peer;
+    if (const auto fb = f.get("fallback")) {
+      if (r_.word(*fb, {"none", "rolling-horizon"}) == "rolling-horizon")
+        peer.fallback = ExternalPeerConfig::Fallback::rolling_horizon;
+      // An explicit on_error: abort is the safer reading of a contradiction: the run stops.
+      if (on_error)
+        out_.warnings.push_back(fb->path +
+                                ": ignored: on_error: abort ends the run at the first peer "
+                                "error (leave on_error out to fall back)");
+      else
+        peer.on_error = ExternalPeerConfig::OnError::fallback;
+    }
+    return peer;
   }
 
   void parse_agents(const Val& v) {
@@ -742,7 +787,7 @@ class ScenarioParser {
       r_.missing(v, "cost", only_none);
     }
 
-    // External endpoint keys: validated here, used by the runner once co-simulation exists.
+    // External peer keys: only strategy external takes them.
     bool fallback_rh = false;
     for (const char* key : {"endpoint", "join_timeout", "reply_timeout", "on_error", "fallback"}) {
       const auto x = pf.get(key);
@@ -752,12 +797,8 @@ class ScenarioParser {
             "only strategy external takes this key (this player's strategy is " + strategy + ")");
     }
     if (config.strategy == StrategyKind::external) {
-      check_endpoint(pf.require("endpoint"));
-      if (const auto t = pf.get("join_timeout")) r_.positive(*t);
-      if (const auto t = pf.get("reply_timeout")) r_.positive(*t);
-      if (const auto oe = pf.get("on_error")) r_.word(*oe, {"abort"});
-      if (const auto fb = pf.get("fallback"))
-        fallback_rh = r_.word(*fb, {"none", "rolling-horizon"}) == "rolling-horizon";
+      config.external = parse_peer(pf, true);
+      fallback_rh = config.external.fallback == ExternalPeerConfig::Fallback::rolling_horizon;
     }
 
     // Horizon and schedule.

@@ -4,17 +4,23 @@
 
 #include <chrono>
 #include <cstdio>
+#include <optional>
 
 #include "agents/link_layer_process.hpp"
 #include "agents/swarm_process.hpp"
+#include "players/external_strategy.hpp"
 #include "players/player_process.hpp"
 #include "players/rolling_horizon.hpp"
 #include "players/scripted_strategy.hpp"
+#include "sim/cosim_session.hpp"
+#include "sim/external_swarm.hpp"
+#include "sim/peer_link.hpp"
 
 namespace jamsim {
 namespace {
 
-std::unique_ptr<Strategy> make_strategy(const Scenario& s, Role role) {
+// `session` is null when only checking a scenario: an external player then has no strategy yet.
+std::unique_ptr<Strategy> make_strategy(const Scenario& s, Role role, CosimSession* session) {
   const PlayerConfig& p = s.player(role);
   switch (p.strategy) {
     case StrategyKind::none:
@@ -23,11 +29,28 @@ std::unique_ptr<Strategy> make_strategy(const Scenario& s, Role role) {
       return std::make_unique<ScriptedStrategy>(p.script);
     case StrategyKind::rolling_horizon:
       return std::make_unique<RollingHorizonStrategy>(s.planner);
-    case StrategyKind::external:
-      throw UnsupportedError(std::string(to_string(role)) +
-                             ".strategy: external is not built yet (see the co-simulation issue)");
+    case StrategyKind::external: {
+      if (session == nullptr) return nullptr;
+      ExternalStrategyOptions options;
+      options.reply_timeout = p.external.reply_timeout;
+      options.abort_on_error = p.external.on_error == ExternalPeerConfig::OnError::abort;
+      options.fallback_rolling_horizon =
+          p.external.fallback == ExternalPeerConfig::Fallback::rolling_horizon;
+      options.planner = s.planner;
+      return std::make_unique<ExternalStrategy>(
+          session->channel(to_string(role)), options,
+          [session](PeerEvent e) { session->notice(std::move(e)); });
+    }
   }
   return nullptr;
+}
+
+// A rolling-horizon player, or an external one that may fall back to the planner.
+bool may_plan(const PlayerConfig& p) {
+  return p.strategy == StrategyKind::rolling_horizon ||
+         (p.strategy == StrategyKind::external &&
+          p.external.on_error == ExternalPeerConfig::OnError::fallback &&
+          p.external.fallback == ExternalPeerConfig::Fallback::rolling_horizon);
 }
 
 // Shows how far a long run is, on a terminal only; it never touches the trace.
@@ -63,9 +86,22 @@ class ProgressProcess final : public Process {
 }  // namespace
 
 void check_runnable(const Scenario& s, Step steps) {
+  if (s.dynamics == Scenario::Dynamics::external) {
+    try {
+      (void)PeerEndpoint::parse(s.swarm_peer.endpoint);
+    } catch (const std::invalid_argument& e) {
+      throw UnsupportedError(std::string("network.endpoint: ") + e.what());
+    }
+  }
   for (const Role role : {Role::attacker, Role::defender}) {
-    (void)make_strategy(s, role);
-    if (s.player(role).strategy != StrategyKind::rolling_horizon) continue;
+    if (s.player(role).strategy == StrategyKind::external) {
+      try {
+        (void)PeerEndpoint::parse(s.player(role).external.endpoint);
+      } catch (const std::invalid_argument& e) {
+        throw UnsupportedError(std::string(to_string(role)) + ".endpoint: " + e.what());
+      }
+    }
+    if (!may_plan(s.player(role))) continue;
     const auto first = s.game->player(role).schedule.first_at_or_after(0);
     if (!first || *first >= steps) continue;
     // The first decision with nothing spent yet: its tree bounds what the scenario asks of the
@@ -93,16 +129,28 @@ RunSummary run_simulation(const Scenario& s, const RunOptions& options, LineWrit
   Kernel kernel(steps);
   // Subscription order is delivery order among subscribers: the world first, the players next,
   // the recorder last, so a record always describes a settled step.
+  std::optional<CosimSession> session;
+  if (CosimSession::needed(s)) session.emplace(s, steps);
+  CosimSession* cosim = session ? &*session : nullptr;
   LinkLayerProcess links(s.game->link);
-  SwarmProcess swarm(s.game->graph, s.x0);
-  AttackerProcess attacker(s.game, s.x0, make_strategy(s, Role::attacker), options.timings);
-  DefenderProcess defender(s.game, s.x0, make_strategy(s, Role::defender), options.timings);
+  std::optional<SwarmProcess> swarm;
+  std::optional<ExternalSwarmProcess> external_swarm;
+  if (s.dynamics == Scenario::Dynamics::external)
+    external_swarm.emplace(s.game->graph, s.x0, session->channel("swarm"),
+                           s.swarm_peer.reply_timeout);
+  else
+    swarm.emplace(s.game->graph, s.x0);
+  AttackerProcess attacker(s.game, s.x0, make_strategy(s, Role::attacker, cosim), options.timings);
+  DefenderProcess defender(s.game, s.x0, make_strategy(s, Role::defender, cosim), options.timings);
   Recorder recorder(s, steps, TraceHeader{options.command}, trace, series);
   ProgressProcess progress(steps);
   attacker.set_logger(options.log);
   defender.set_logger(options.log);
+  // The session first: its join is the first event of step 0, before any decision.
+  if (session) session->attach(kernel);
   links.attach(kernel);
-  swarm.attach(kernel);
+  if (swarm) swarm->attach(kernel);
+  if (external_swarm) external_swarm->attach(kernel);
   attacker.attach(kernel);
   defender.attach(kernel);
   recorder.attach(kernel);

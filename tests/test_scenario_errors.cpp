@@ -336,14 +336,51 @@ std::vector<ErrorCase> cases() {
 )" + kIdle,
        "network.link", 9,
        "edge 1 (1-2) is down with no jamming and no boost: SINR 0.5 < threshold 0.8"},
-      {"DynamicsExternal", kTop + R"(network:
+      {"DynamicsExternalWithoutEndpoint", kTop + R"(network:
   agents: 2
   edges: [[0, 1]]
   weights: 0.25
   x0: [1, 2]
   dynamics: external
 )" + kIdle,
-       "network.dynamics", 8, "external is not built yet (see the co-simulation issue)"},
+       "network.endpoint", 3, "required key is missing"},
+      {"DynamicsExternalBadEndpoint", kTop + R"(network:
+  agents: 2
+  edges: [[0, 1]]
+  weights: 0.25
+  x0: [1, 2]
+  dynamics: external
+  endpoint: "unix:"
+)" + kIdle,
+       "network.endpoint", 9, "unix: needs a socket path"},
+      {"SwarmEndpointWithoutExternal", kTop + R"(network:
+  agents: 2
+  edges: [[0, 1]]
+  weights: 0.25
+  x0: [1, 2]
+  endpoint: "unix:/tmp/s.sock"
+)" + kIdle,
+       "network.endpoint", 8, "only dynamics external takes this key"},
+      {"SwarmCannotFallBack", kTop + R"(network:
+  agents: 2
+  edges: [[0, 1]]
+  weights: 0.25
+  x0: [1, 2]
+  dynamics: external
+  endpoint: "unix:/tmp/s.sock"
+  fallback: none
+)" + kIdle,
+       "network.fallback", 10, "a swarm peer cannot fall back"},
+      {"SwarmReplyTimeoutNegative", kTop + R"(network:
+  agents: 2
+  edges: [[0, 1]]
+  weights: 0.25
+  x0: [1, 2]
+  dynamics: external
+  endpoint: "tcp://127.0.0.1:6000"
+  reply_timeout: -1
+)" + kIdle,
+       "network.reply_timeout", 10, "must be > 0, got -1"},
       {"UtilityNegative", kTop + kNet + "utility: {a: -1}\n" + kIdle, "utility.a", 4,
        "must be >= 0, got -1"},
 

@@ -409,6 +409,73 @@ defender:
   EXPECT_EQ(s.game->player(Role::defender).horizon, 1);
 }
 
+TEST(ScenarioLoader, ExternalPeerSettingsAreStored) {
+  const Scenario s = parse_scenario(R"(name: remote
+steps: 5
+network:
+  agents: 2
+  edges: [[0, 1]]
+  weights: 0.25
+  x0: [0, 1]
+  dynamics: external
+  endpoint: "tcp://127.0.0.1:7000"
+  join_timeout: 3
+  reply_timeout: 0.5
+  on_error: abort
+attacker:
+  strategy: external
+  endpoint: "unix:/tmp/attacker.sock"
+  join_timeout: 4
+  reply_timeout: 1.5
+  fallback: rolling-horizon
+  horizon: 2
+  energy: {kappa: 1, rho: 1}
+  cost: {normal: 1, strong: 2}
+defender:
+  strategy: external
+  endpoint: "tcp://127.0.0.1:7000"
+  energy: {kappa: 1, rho: 1}
+  cost: {recover: 1}
+)",
+                                    "test.yaml");
+  EXPECT_EQ(s.dynamics, Scenario::Dynamics::external);
+  EXPECT_EQ(s.swarm_peer.endpoint, "tcp://127.0.0.1:7000");
+  EXPECT_EQ(s.swarm_peer.join_timeout, 3.0);
+  EXPECT_EQ(s.swarm_peer.reply_timeout, 0.5);
+  EXPECT_EQ(s.swarm_peer.on_error, ExternalPeerConfig::OnError::abort);
+  EXPECT_EQ(s.attacker.external.endpoint, "unix:/tmp/attacker.sock");
+  EXPECT_EQ(s.attacker.external.join_timeout, 4.0);
+  EXPECT_EQ(s.attacker.external.reply_timeout, 1.5);
+  EXPECT_EQ(s.attacker.external.on_error, ExternalPeerConfig::OnError::fallback)
+      << "a fallback without on_error is the fallback policy";
+  EXPECT_EQ(s.attacker.external.fallback, ExternalPeerConfig::Fallback::rolling_horizon);
+  // The defaults.
+  EXPECT_EQ(s.defender.external.join_timeout, 10.0);
+  EXPECT_EQ(s.defender.external.reply_timeout, 5.0);
+  EXPECT_EQ(s.defender.external.on_error, ExternalPeerConfig::OnError::abort);
+  EXPECT_EQ(s.defender.external.fallback, ExternalPeerConfig::Fallback::none);
+  EXPECT_THAT(s.warnings, IsEmpty());
+}
+
+TEST(ScenarioLoader, ExplicitAbortWinsOverAFallbackWithAWarning) {
+  const Scenario s = parse_scenario(R"(name: remote
+steps: 5
+network: {agents: 2, edges: [[0, 1]], weights: 0.25, x0: [0, 1]}
+attacker:
+  strategy: external
+  endpoint: "unix:/tmp/a.sock"
+  on_error: abort
+  fallback: none
+  energy: {kappa: 1, rho: 1}
+  cost: {normal: 1, strong: 2}
+defender: {strategy: none}
+)",
+                                    "test.yaml");
+  EXPECT_EQ(s.attacker.external.on_error, ExternalPeerConfig::OnError::abort);
+  EXPECT_THAT(s.warnings, ElementsAre(HasSubstr("attacker.fallback: ignored: on_error: abort")));
+  EXPECT_EQ(s.dynamics, Scenario::Dynamics::consensus);
+}
+
 TEST(ScenarioLoader, StrategyNames) {
   EXPECT_STREQ(to_string(StrategyKind::none), "none");
   EXPECT_STREQ(to_string(StrategyKind::scripted), "scripted");

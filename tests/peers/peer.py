@@ -1,0 +1,178 @@
+#!/usr/bin/python3
+"""A co-simulation peer for tests/test_cosim.cpp: plays a role well or misbehaves on purpose.
+
+    peer.py ENDPOINT ROLE BEHAVIOUR [--script JSON] [--count N] [--delay S] [--protocol V]
+
+ENDPOINT is tcp://HOST:PORT or unix:PATH (jamsim listens there; this peer retries connecting).
+ROLE is attacker, defender or swarm. The first --count requests (default 0) get proper answers,
+then the BEHAVIOUR starts:
+
+  script        play --script, a JSON object {"k": action}, for the committed steps (swarm:
+                run jamsim's consensus update, with the weights from the welcome)
+  malformed     answer with a line that is not JSON
+  unaffordable  answer with a plan that acts on everything at every committed step
+  silent        join, then never answer
+  die           exit without a word
+  flood         answer with 2 MiB and no newline
+  late          answer one request after --delay seconds, the rest at once
+  error         answer with an error message
+  bad-shape     swarm: answer with one row too few
+  overflow      swarm: answer with a number that overflows a double (1e400)
+  no-hello      connect and never say hello
+
+--protocol sets the version in the hello (default 1). Exits 0 after jamsim's bye, 3 after its
+error, 4 when jamsim closes the stream without either.
+"""
+
+import argparse
+import json
+import socket
+import sys
+import time
+
+
+def connect(endpoint, patience=10.0):
+    until = time.monotonic() + patience
+    while True:
+        s = None
+        try:
+            if endpoint.startswith("unix:"):
+                s = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+                s.connect(endpoint[len("unix:"):])
+            else:
+                host, port = endpoint[len("tcp://"):].rsplit(":", 1)
+                s = socket.create_connection((host.strip("[]"), int(port)))
+            return s
+        except OSError:
+            if s is not None:
+                s.close()
+            if time.monotonic() > until:
+                raise
+            time.sleep(0.02)
+
+
+class Lines:
+    def __init__(self, sock):
+        self.sock = sock
+        self.buf = b""
+
+    def read(self):
+        while b"\n" not in self.buf:
+            chunk = self.sock.recv(65536)
+            if not chunk:
+                return None
+            self.buf += chunk
+        line, self.buf = self.buf.split(b"\n", 1)
+        return json.loads(line)
+
+    def send(self, obj):
+        self.sock.sendall((json.dumps(obj) + "\n").encode())
+
+
+def consensus(welcome, active, x):
+    d = welcome["dim"]
+    rows = [[v] if d == 1 else list(v) for v in x]
+    nxt = [list(r) for r in rows]
+    # Same order of operations as agents/consensus.cpp, so the numbers agree to the last bit.
+    for e in sorted(active):
+        u, v = welcome["edges"][e]
+        a = welcome["weights"][e]
+        for c in range(d):
+            diff = rows[v][c] - rows[u][c]
+            nxt[u][c] += a * diff
+            nxt[v][c] -= a * diff
+    return [r[0] for r in nxt] if d == 1 else nxt
+
+
+def answer(msg, welcome, script):
+    if msg["type"] == "decide":
+        lo, hi = msg["commit"]
+        return {"type": "plan", "k": msg["k"], "actions": [script.get(str(t), {}) for t in range(lo, hi + 1)]}
+    return {"type": "state", "k": msg["k"], "x": consensus(welcome, msg["active"], msg["x"])}
+
+
+def everything(msg, welcome):
+    lo, hi = msg["commit"]
+    m = len(welcome["edges"])
+    if msg["role"] == "attacker":
+        key = "strong_nodes" if msg["mode"] == "node" else "strong"
+        count = welcome["agents"] if msg["mode"] == "node" else m
+        act = {key: list(range(count))}
+    else:
+        act = {"recover": list(range(m))}
+    return {"type": "plan", "k": msg["k"], "actions": [act for _ in range(lo, hi + 1)]}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("endpoint")
+    ap.add_argument("role")
+    ap.add_argument("behaviour")
+    ap.add_argument("--script", default="{}")
+    ap.add_argument("--count", type=int, default=0)
+    ap.add_argument("--delay", type=float, default=1.0)
+    ap.add_argument("--protocol", type=int, default=1)
+    args = ap.parse_args()
+    script = json.loads(args.script)
+
+    sock = connect(args.endpoint)
+    io = Lines(sock)
+    if args.behaviour == "no-hello":
+        # Holds a connection open without a word until jamsim closes it.
+        while sock.recv(65536):
+            pass
+        return 4
+    io.send({"type": "hello", "protocol": args.protocol, "role": args.role, "name": "test-" + args.behaviour})
+    welcome = io.read()
+    if welcome is None:
+        return 4
+    if welcome["type"] == "error":
+        return 3
+    answered = 0
+    while True:
+        msg = io.read()
+        if msg is None:
+            return 4
+        if msg["type"] == "bye":
+            return 0
+        if msg["type"] == "error":
+            if msg.get("fatal", True):
+                return 3
+            continue
+        b = args.behaviour
+        answered += 1
+        # The first --count requests get proper answers; the misbehaviour starts after them.
+        if b == "script" or answered <= args.count:
+            io.send(answer(msg, welcome, script))
+        elif b == "malformed":
+            sock.sendall(b"{this is not json\n")
+        elif b == "unaffordable":
+            io.send(everything(msg, welcome))
+        elif b == "silent":
+            continue
+        elif b == "die":
+            sock.close()
+            return 0
+        elif b == "flood":
+            try:
+                sock.sendall(b"x" * (2 << 20))
+            except OSError:
+                return 4
+        elif b == "late":
+            if answered == args.count + 1:
+                time.sleep(args.delay)
+            io.send(answer(msg, welcome, script))
+        elif b == "error":
+            io.send({"type": "error", "message": "the policy crashed"})
+        elif b == "bad-shape":
+            reply = answer(msg, welcome, script)
+            reply["x"] = reply["x"][:-1]
+            io.send(reply)
+        elif b == "overflow":
+            rest = ", 0" * (welcome["agents"] - 1)
+            sock.sendall(('{"type": "state", "k": %d, "x": [1e400%s]}\n' % (msg["k"], rest)).encode())
+        else:
+            raise SystemExit("unknown behaviour " + b)
+
+if __name__ == "__main__":
+    sys.exit(main())
