@@ -46,9 +46,6 @@ class JamGame {
   // Attacker moves affordable at stage t after `spent`, ascending by (mask(S), mask(N)) (node
   // masks in node mode); the empty move is always first.
   void attacker_moves(Step t, double spent, std::vector<AttackerMove>& out) const;
-  // Every attacker move within the window's largest budget, in the same order: attacker_moves()
-  // is the affordable part of it.
-  const std::vector<AttackerMove>& all_attacker_moves() const { return all_attacker_moves_; }
   // Free defender moves: every affordable subset of the edges a boost would bring up, ascending.
   void defender_moves(Step t, double spent, const Action& attack, std::vector<Mask>& out) const;
 
