@@ -40,12 +40,16 @@ class JamGame {
   // end_q(t): the end of the zero-sum game that fixes the opponent's free move at stage t.
   Step opponent_game_end(Step t) const { return t <= f_q_ ? f_q_ : end_; }
 
-  // The move of `who` at stage t when it is known to the decider (MODEL.md section 7), else nullopt.
+  // The move of `who` at stage t when it is known to the decider (MODEL.md section 7), else
+  // nullopt.
   std::optional<Action> known_move(Role who, Step t) const;
 
   // Attacker moves affordable at stage t after `spent`, ascending by (mask(S), mask(N)) (node
   // masks in node mode); the empty move is always first.
   void attacker_moves(Step t, double spent, std::vector<AttackerMove>& out) const;
+  // Every attacker move within the window's largest budget, in the same order: attacker_moves()
+  // is the affordable part of it.
+  const std::vector<AttackerMove>& all_attacker_moves() const { return all_attacker_moves_; }
   // Free defender moves: every affordable subset of the edges a boost would bring up, ascending.
   void defender_moves(Step t, double spent, const Action& attack, std::vector<Mask>& out) const;
 

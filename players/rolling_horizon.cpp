@@ -1,136 +1,850 @@
 #include "players/rolling_horizon.hpp"
 
+#include <boost/asio/post.hpp>
+#include <boost/asio/thread_pool.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <bit>
 #include <cmath>
+#include <condition_variable>
+#include <cstring>
+#include <exception>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <vector>
 
 #include "players/tie_break.hpp"
 
 namespace jamsim {
-namespace {
 
-// One search over one decision's game. A node is (X[t], spent_A, spent_D) at stage t of a game
-// that ends at `end`; `own` is the decider's game (known moves fixed, the opponent's free moves
-// from its zero-sum continuation), otherwise a zero-sum continuation game where both move freely.
-// Every game is zero-sum in its stage payoffs (u^D = -u^A), so a node's value is the attacker's
-// payoff to the game's end: the attacker maximises it, the defender minimises it.
-class Search {
+// Worker threads for the root's branches; the calling thread is always one of the workers.
+class PlannerThreads {
  public:
-  Search(const JamGame& game, std::uint64_t limit) : game_(game), limit_(limit) {}
-
-  NodeResult solve(const State& x, double spent_a, double spent_d, Step t, Step end, bool own);
-  std::uint64_t nodes() const { return nodes_; }
-
- private:
-  struct Child {
-    Mask active;
-    double spent_a;
-    double spent_d;
-    double value;  // stage payoff + the child's value in the game being solved
-  };
-  // The defender's reply to `attack` in the game ending at `end` (own or not), and its value.
-  std::pair<Mask, double> defender_reply(const State& x, double spent_a, double spent_d, Step t,
-                                         const Action& attack, Step end, bool own,
-                                         std::vector<Child>& cache);
-  double child_value(const State& x, double spent_a, double spent_d, Step t, const Action& attack,
-                     Mask recover, Step end, bool own, std::vector<Child>& cache);
-
-  const JamGame& game_;
-  std::uint64_t limit_;
-  std::uint64_t nodes_ = 0;
+  explicit PlannerThreads(int threads)
+      : pool(static_cast<std::size_t>(threads - 1)), helpers(threads - 1) {}
+  boost::asio::thread_pool pool;
+  int helpers;
 };
 
-double Search::child_value(const State& x, double spent_a, double spent_d, Step t,
-                           const Action& attack, Mask recover, Step end, bool own,
-                           std::vector<Child>& cache) {
-  const double next_a = spent_a + game_.attacker_cost(attack);
-  const double next_d = spent_d + game_.defender_cost(recover);
-  const Mask active = game_.spec().link.active(attack.normal, attack.strong, recover);
-  // Children with the same active set and energies have the same state and the same subtree.
-  for (const Child& c : cache)
-    if (c.active == active && c.spent_a == next_a && c.spent_d == next_d) return c.value;
-  State next;
-  const StageOutcome out = game_.stage(x, attack, recover, next);
-  const double value = out.attacker_payoff + solve(next, next_a, next_d, t + 1, end, own).value;
-  cache.push_back({active, next_a, next_d, value});
-  return value;
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Pruning margins. Every value in these games is >= 0 (z >= 0, c <= 0, a, b >= 0), and two values
+// tie when they are within kTieTolerance = 1e-9 of the larger. A choice picks a value tied with
+// the best, so a max node's value lies in [down(best), best] and a min node's in [best, up(best)].
+// A candidate below below(alpha) cannot tie with any best >= alpha, one above above(beta) with any
+// best <= beta. The margins are 20-30 times the tolerance, so rounding in these products cannot
+// matter; bounds are always re-checked where they are used, never assumed.
+double up(double v) {
+  return v * (1.0 + 2e-8);
+}
+double down(double v) {
+  return v * (1.0 - 2e-8);
+}
+double below(double alpha) {
+  return alpha * (1.0 - 3e-8);
+}
+double above(double beta) {
+  return beta * (1.0 + 3e-8);
 }
 
-std::pair<Mask, double> Search::defender_reply(const State& x, double spent_a, double spent_d,
-                                               Step t, const Action& attack, Step end, bool own,
-                                               std::vector<Child>& cache) {
-  std::vector<Mask> moves;
-  game_.defender_moves(t, spent_d, attack, moves);
+// The spacing of doubles at the largest of three magnitudes (at least the smallest normal).
+double ulp_of(double a, double b, double c) {
+  const double m =
+      std::max({std::abs(a), std::abs(b), std::abs(c), std::numeric_limits<double>::min()});
+  return std::nextafter(m, kInf) - m;
+}
+
+// Thrown inside a worker when another worker has failed: the search is being abandoned.
+struct Abandoned {};
+
+// Energies are merged on equality, as doubles; +0.0 folds -0.0 so that equal means equal bits.
+std::uint64_t bits(double v) {
+  return std::bit_cast<std::uint64_t>(v + 0.0);
+}
+
+// The rules of one decision in the flat form the hot loop wants, copied once per plan().
+struct Tables {
+  Tables(const JamGame& g, Eigen::Index dims) : game(g), spec(g.spec()), d(dims) {
+    n = spec.graph.agents();
+    for (const Edge& e : spec.graph.edges()) {
+      edge_u.push_back(e.u);
+      edge_v.push_back(e.v);
+    }
+    weight = spec.graph.weights();
+    const std::vector<AttackerMove>& all = g.all_attacker_moves();
+    for (const AttackerMove& mv : all)
+      down.push_back(spec.link.recoverable_mask(mv.action.normal, mv.action.strong));
+    // Strongest first (dearest, then largest masks): a good attack found early prunes the rest.
+    by_cost.resize(all.size());
+    for (std::size_t i = 0; i < all.size(); ++i)
+      by_cost[i] = static_cast<std::uint32_t>(all.size() - 1 - i);
+    std::stable_sort(by_cost.begin(), by_cost.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return all[a].cost > all[b].cost; });
+    // c only enters the payoff through b c; with b = 0 (and a not -0.0) it cannot change a bit.
+    needs_group_index = spec.b != 0.0 || std::signbit(spec.a);
+    prune = spec.a >= 0.0 && spec.b >= 0.0 && std::isfinite(spec.a) && std::isfinite(spec.b);
+  }
+  const JamGame& game;
+  const GameSpec& spec;
+  Eigen::Index d;
+  int n = 0;
+  std::vector<int> edge_u;
+  std::vector<int> edge_v;
+  std::vector<double> weight;
+  std::vector<Mask> down;  // per move of game.all_attacker_moves(): what a boost brings up
+  std::vector<std::uint32_t> by_cost;  // move indices, dearest first, larger masks first
+  bool needs_group_index = true;
+  bool prune = true;  // values are never negative, so the margins above hold
+};
+
+// State shared by every worker of one plan(): the node count and the limit, the thread pool.
+struct Shared {
+  Shared(const JamGame& g, Eigen::Index dims, std::uint64_t node_limit, PlannerThreads* w)
+      : tables(g, dims), limit(node_limit), workers(w) {}
+  Tables tables;
+  std::uint64_t limit;
+  PlannerThreads* workers;
+  std::atomic<std::uint64_t> nodes{0};
+  std::atomic<bool> failed{false};
+};
+
+// What a search of a node with a window (lo, hi) found out about its value V.
+enum class Kind : unsigned char { exact, at_most, at_least };
+struct Result {
+  Kind kind = Kind::exact;
+  double value = 0.0;  // V, or the bound
+  Action attack;       // the moves chosen (exact results only)
+  Mask recover = 0;
+};
+
+// A child of a node: the state an (attacker, defender) pair leads to. Pairs reaching the same
+// (active set, spent_A, spent_D) reach the same state, so they share one child and one subtree;
+// at the window's last stage only the active set matters. What is known of its value w (stage
+// payoff plus the child's value) grows as searches with different windows need more.
+struct Child {
+  Mask active = 0;
+  double spent_a = 0.0;
+  double spent_d = 0.0;
+  double payoff = 0.0;
+  bool seen = false;   // state and payoff computed
+  bool exact = false;  // w known
+  double w = 0.0;
+  double w_max = kInf;      // w <= w_max
+  double w_min = -kInf;     // w >= w_min
+  std::uint32_t batch = 0;  // request slot in the current round, + 1
+};
+
+// Children of one node in one game, with an index by key and their states. Slots are stamped
+// instead of cleared, so reusing the set for the next node costs nothing.
+class ChildSet {
+ public:
+  void reset(std::size_t state_size) {
+    children.clear();
+    state_size_ = state_size;
+    if (slots_.empty()) slots_.assign(64, Slot{});
+    if (++stamp_ == 0) {
+      std::fill(slots_.begin(), slots_.end(), Slot{});
+      stamp_ = 1;
+    }
+    mask_ = slots_.size() - 1;
+  }
+  std::uint32_t find_or_add(Mask active, double spent_a, double spent_d, bool key_energies) {
+    const std::uint64_t a = key_energies ? bits(spent_a) : 0;
+    const std::uint64_t d = key_energies ? bits(spent_d) : 0;
+    const std::uint64_t h = hash(active, a, d);
+    for (std::size_t i = h & mask_;; i = (i + 1) & mask_) {
+      Slot& s = slots_[i];
+      if (s.stamp != stamp_) {
+        s = {active, a, d, stamp_, static_cast<std::uint32_t>(children.size())};
+        Child c;
+        c.active = active;
+        c.spent_a = spent_a;
+        c.spent_d = spent_d;
+        children.push_back(c);
+        if (states_.size() < children.size() * state_size_)
+          states_.resize(2 * children.size() * state_size_);
+        if (2 * children.size() > slots_.size()) grow();
+        return static_cast<std::uint32_t>(children.size() - 1);
+      }
+      if (s.active == active && s.a == a && s.d == d) return s.index;
+    }
+  }
+  double* state(std::uint32_t child) { return states_.data() + child * state_size_; }
+  std::vector<Child> children;
+
+ private:
+  struct Slot {
+    Mask active = 0;
+    std::uint64_t a = 0;
+    std::uint64_t d = 0;
+    std::uint32_t stamp = 0;
+    std::uint32_t index = 0;
+  };
+  static std::uint64_t hash(Mask active, std::uint64_t a, std::uint64_t d) {
+    std::uint64_t h = active * 0x9E3779B97F4A7C15ull ^
+                      (a + 0x632BE59BD9B4E019ull) * 0xC2B2AE3D27D4EB4Full ^
+                      (d + 0x165667B19E3779F9ull) * 0xD6E8FEB86659FD93ull;
+    return h ^ (h >> 29);
+  }
+  void grow() {
+    std::vector<Slot> old;
+    old.swap(slots_);
+    slots_.assign(old.size() * 2, Slot{});
+    mask_ = slots_.size() - 1;
+    for (const Slot& s : old) {
+      if (s.stamp != stamp_) continue;
+      std::size_t i = hash(s.active, s.a, s.d) & mask_;
+      while (slots_[i].stamp == stamp_) i = (i + 1) & mask_;
+      slots_[i] = s;
+    }
+  }
+  std::vector<Slot> slots_;
+  std::vector<double> states_;
+  std::size_t state_size_ = 0;
+  std::uint32_t stamp_ = 0;
+  std::size_t mask_ = 0;
+};
+
+// One attacker move of a node and what its defender reply has been found to be worth.
+struct AttackState {
+  const AttackerMove* move = nullptr;
+  std::uint32_t index = 0;  // ascending (mask(S), mask(N)) order, for the tie rules
+  Mask down = 0;
+  bool listed = false;  // replies generated
+  // The defender's reply in the opponent's zero-sum game, when it is fixed there.
+  bool q_done = false;
+  Mask q_reply = 0;
+  std::uint32_t q_first = 0;
+  std::uint32_t q_last = 0;
+  std::uint32_t first = 0;  // replies in this game: [first, last) of Frame::replies
+  std::uint32_t last = 0;
+  bool resolved = false;
+  Kind kind = Kind::exact;
+  double value = 0.0;
+  Mask reply = 0;
+};
+
+// A child search the node needs, with the window of w it needs decided.
+struct Request {
+  ChildSet* set;
+  std::uint32_t child;
+  double low;   // enough to know w < low
+  double high;  // or w > high
+  bool other;   // in the opponent's continuation game
+};
+
+// How far one attack's defender choice got: resolved, or the child search it waits for.
+struct Progress {
+  bool resolved;
+  Kind kind;
+  double value;
+  Mask reply;
+  Request request;
+};
+
+// Scratch space of one recursion depth.
+struct Frame {
+  std::vector<AttackState> attacks;
+  std::vector<Mask> replies;  // every listed reply, ascending within an attack's range
+  std::vector<std::uint32_t> reply_child;
+  ChildSet own;
+  ChildSet other;
   std::vector<Candidate> candidates;
-  candidates.reserve(moves.size());
-  for (const Mask r : moves)
-    candidates.push_back({child_value(x, spent_a, spent_d, t, attack, r, end, own, cache),
-                          popcount(r), game_.defender_cost(r)});
-  const std::size_t pick =
-      choose(candidates, /*maximise=*/false, game_.rich(Role::defender, t, spent_d));
-  return {moves[pick], candidates[pick].value};
+  std::vector<std::uint32_t> picks;
+  std::vector<Request> batch;
+  AttackerMove fixed;
+};
+
+// One worker's search over one decision's game. A node is (X[t], spent_A, spent_D) at stage t of
+// a game that ends at `end`; `own` is the decider's game (known moves fixed, the opponent's free
+// moves from its zero-sum continuation), otherwise a zero-sum continuation game where both move
+// freely. Every game is zero-sum in its stage payoffs (u^D = -u^A), so a node's value is the
+// attacker's payoff to the game's end: the attacker maximises it, the defender minimises it.
+//
+// The search is alpha-beta with the tie rules kept exact: a move is dropped only when its value
+// is provably outside the tied set of the best (the margins above); every move that could tie is
+// valued exactly and the tie rules choose among them in the rules' own order. Nodes at depth 0
+// and 1 search in rounds (each round asks every open attack for one more child, and the children
+// of a round are searched together, on several threads when there are several), deeper nodes
+// one child at a time. Which children are searched with which windows does not depend on the
+// number of threads, so neither does anything in the result, `nodes` included.
+// Scratch frames outlive a plan(): the next decision planned on the same thread reuses their
+// memory instead of faulting in fresh pages (they hold megabytes on the larger trees). Every
+// Search of a plan() is built and destroyed on the planning thread, helpers' included.
+thread_local std::vector<std::unique_ptr<Frame>> spare_frames;
+
+class Search {
+ public:
+  Search(Shared& shared, int max_depth) : s_(shared), t_(shared.tables) {
+    state_size_ = static_cast<std::size_t>(t_.n) * static_cast<std::size_t>(t_.d);
+    for (int i = 0; i < max_depth; ++i) {
+      if (spare_frames.empty()) {
+        frames_.push_back(std::make_unique<Frame>());
+      } else {
+        frames_.push_back(std::move(spare_frames.back()));
+        spare_frames.pop_back();
+      }
+    }
+    group_keys_.assign(1024, kNoKey);
+    group_values_.assign(1024, 0.0);
+  }
+  Search(const Search&) = delete;
+  Search& operator=(const Search&) = delete;
+  ~Search() {
+    for (auto& f : frames_) spare_frames.push_back(std::move(f));
+  }
+
+  Result solve(const double* x, int depth, double spent_a, double spent_d, Step t, Step end,
+               bool own, double lo, double hi);
+  // Moves this worker's uncounted nodes into the shared count; throws past the limit.
+  void flush() {
+    const std::uint64_t total = s_.nodes.fetch_add(pending_, std::memory_order_relaxed) + pending_;
+    pending_ = 0;
+    if (total > s_.limit)
+      throw PlannerLimitError(
+          "the exact tree exceeds planner.node_limit = " + std::to_string(s_.limit) + " nodes");
+  }
+  void set_helpers(std::vector<Search*> helpers) { helpers_ = std::move(helpers); }
+
+ private:
+  static constexpr Mask kNoKey = ~Mask{0};
+  static constexpr std::uint32_t kUnlisted = ~std::uint32_t{0};
+
+  // Everything a node's helpers need to know about the node being solved.
+  struct Node {
+    const double* x;
+    int depth;
+    double spent_a;
+    double spent_d;
+    Step t;
+    Step end;
+    Step q_end;
+    bool own;
+    bool defender_chooses;  // free in this game; else known, or fixed in the q-game
+    bool defender_elsewhere;
+    Mask known_recover;
+    bool rich_d;
+    double limit_d;  // affordable recoveries (JamGame's fits(), as a double)
+    bool last;       // t == end: children are leaves
+  };
+
+  void count_node() {
+    if (++pending_ >= 4096) {
+      if (s_.failed.load(std::memory_order_relaxed)) throw Abandoned{};
+      flush();
+    }
+  }
+  Frame& frame(int depth) { return *frames_[static_cast<std::size_t>(depth)]; }
+  void list_replies(Frame& f, Mask down, double limit) const;
+  Progress defender_choice(const Node& nd, Frame& f, ChildSet& set, const AttackerMove& mv,
+                           bool key_energies, std::uint32_t first, std::uint32_t last, double lo_a,
+                           double hi_a, bool other) const;
+  Progress advance(const Node& nd, Frame& f, AttackState& a, double lo_a, double hi_a);
+  void search_child(const Node& nd, const Request& r);
+  void search_batch(const Node& nd, std::vector<Request>& batch);
+  void see(const Node& nd, Child& c, double* state);
+  double group_index(Mask active);
+
+  Shared& s_;
+  const Tables& t_;
+  std::size_t state_size_ = 0;
+  std::vector<std::unique_ptr<Frame>> frames_;
+  std::uint64_t pending_ = 0;
+  bool in_parallel_ = false;
+  std::vector<Search*> helpers_;  // other workers' searches, used from depth 0 and 1 only
+  std::vector<Mask> group_keys_;  // c of each active set met, by open addressing
+  std::vector<double> group_values_;
+  std::size_t group_count_ = 0;
+};
+
+double Search::group_index(Mask active) {
+  std::size_t mask = group_keys_.size() - 1;
+  auto home = [&](Mask key) {
+    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 20) & mask;
+  };
+  std::size_t i = home(active);
+  for (;; i = (i + 1) & mask) {
+    if (group_keys_[i] == active) return group_values_[i];
+    if (group_keys_[i] == kNoKey) break;
+  }
+  const double c = t_.spec.graph.group_index(active);
+  if (2 * (group_count_ + 1) > group_keys_.size()) {
+    std::vector<Mask> keys(group_keys_.size() * 2, kNoKey);
+    std::vector<double> values(keys.size(), 0.0);
+    mask = keys.size() - 1;
+    for (std::size_t j = 0; j < group_keys_.size(); ++j) {
+      if (group_keys_[j] == kNoKey) continue;
+      std::size_t k = home(group_keys_[j]);
+      while (keys[k] != kNoKey) k = (k + 1) & mask;
+      keys[k] = group_keys_[j];
+      values[k] = group_values_[j];
+    }
+    group_keys_.swap(keys);
+    group_values_.swap(values);
+    i = home(active);
+    while (group_keys_[i] != kNoKey) i = (i + 1) & mask;
+  }
+  group_keys_[i] = active;
+  group_values_[i] = c;
+  ++group_count_;
+  return c;
 }
 
-NodeResult Search::solve(const State& x, double spent_a, double spent_d, Step t, Step end,
-                         bool own) {
-  if (t > end) return {};
-  if (++nodes_ > limit_)
-    throw PlannerLimitError("the exact tree exceeds planner.node_limit = " + std::to_string(limit_) +
-                            " nodes");
-  const Role decider = game_.deciding();
-  // The opponent's free move is fixed by a different game when its horizon ends before ours.
-  const Step q_end = game_.opponent_game_end(t);
-  const bool q_elsewhere = own && q_end != end;
+// The defender's free moves, exactly as JamGame::defender_moves lists them: the subsets of
+// `down` it can afford, ascending; the empty move when it can afford nothing.
+void Search::list_replies(Frame& f, Mask down, double limit) const {
+  if (limit < 0.0) {
+    f.replies.push_back(0);
+    return;
+  }
+  Mask r = 0;
+  do {
+    if (popcount(r) <= limit) f.replies.push_back(r);
+    r = (r - down) & down;  // next submask, ascending
+  } while (r != 0);
+}
 
-  std::vector<AttackerMove> attacks;
+// X[t+1] = (I - L_a(E_t)) X[t], z and the stage payoff, in consensus_step's and disagreement's
+// own order of operations, so that every value is the same double the rules compute.
+void Search::see(const Node& nd, Child& c, double* next) {
+  const int n = t_.n;
+  const auto rows = static_cast<std::size_t>(n);
+  std::memcpy(next, nd.x, sizeof(double) * state_size_);
+  for (Eigen::Index col = 0; col < t_.d; ++col) {
+    const double* xc = nd.x + static_cast<std::size_t>(col) * rows;
+    double* nc = next + static_cast<std::size_t>(col) * rows;
+    for_each_bit(c.active, [&](int e) {
+      const auto ei = static_cast<std::size_t>(e);
+      const auto u = static_cast<std::size_t>(t_.edge_u[ei]);
+      const auto v = static_cast<std::size_t>(t_.edge_v[ei]);
+      const double a = t_.weight[ei];
+      const double diff = xc[v] - xc[u];
+      nc[u] += a * diff;
+      nc[v] -= a * diff;
+    });
+  }
+  double z = 0.0;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+      for (Eigen::Index col = 0; col < t_.d; ++col) {
+        const std::size_t base = static_cast<std::size_t>(col) * rows;
+        const double diff =
+            next[base + static_cast<std::size_t>(i)] - next[base + static_cast<std::size_t>(j)];
+        z += diff * diff;
+      }
+  const double cg = t_.needs_group_index ? group_index(c.active) : 0.0;
+  c.payoff = t_.spec.attacker_payoff(z, cg);
+  c.seen = true;
+}
+
+// Searches a child until w < r.low or w > r.high is known, or w itself.
+void Search::search_child(const Node& nd, const Request& r) {
+  Child& c = r.set->children[r.child];
+  double* state = r.set->state(r.child);
+  const Step end = r.other ? nd.q_end : nd.end;
+  const bool own = r.other ? false : nd.own;
+  if (!c.seen) {
+    see(nd, c, state);
+    if (nd.t + 1 > end) {
+      c.exact = true;
+      c.w = c.payoff + 0.0;  // the value of an empty game is 0
+      return;
+    }
+  }
+  if (c.exact || c.w_max < r.low || c.w_min > r.high) return;
+  // The window on w as a window on the child's value V: fl(payoff + V) is monotone in V, so
+  // step V's bound out (doubling the step) until the rounded sum is on the right side.
+  const double p = c.payoff;
+  double lo = -kInf;
+  if (r.low > -kInf) {
+    lo = r.low - p;
+    for (double step = ulp_of(p, r.low, lo); p + lo >= r.low; step *= 2) lo -= step;
+  }
+  double hi = kInf;
+  if (r.high < kInf) {
+    hi = r.high - p;
+    for (double step = ulp_of(p, r.high, hi); p + hi <= r.high; step *= 2) hi += step;
+  }
+  for (int pass = 0; pass < 2; ++pass) {
+    const Result v = solve(state, nd.depth + 1, c.spent_a, c.spent_d, nd.t + 1, end, own, lo, hi);
+    const double w = c.payoff + v.value;
+    if (v.kind == Kind::exact) {
+      c.exact = true;
+      c.w = w;
+      return;
+    }
+    if (v.kind == Kind::at_most) c.w_max = std::min(c.w_max, w);
+    if (v.kind == Kind::at_least) c.w_min = std::max(c.w_min, w);
+    if (c.w_max < r.low || c.w_min > r.high) return;
+    lo = -kInf;  // a bound that rounding made too weak: search again for the exact value
+    hi = kInf;
+  }
+}
+
+// One parallel loop over a round's children. It lives on the heap: a helper that the pool starts
+// only after the loop is over finds nothing left to claim and touches nothing else.
+struct Region {
+  std::atomic<std::size_t> next{0};
+  std::size_t count = 0;
+  std::size_t done = 0;  // under `lock`
+  std::mutex lock;
+  std::condition_variable all_done;
+  std::exception_ptr error;  // the first failure, under `lock`
+};
+
+void Search::search_batch(const Node& nd, std::vector<Request>& batch) {
+  const std::size_t count = batch.size();
+  // Parallel at depth 1 only: the root's branches differ too much in size (an attacker that
+  // saves its energy has a far larger subtree than one that spends it), while a depth-1 node's
+  // rounds hold many children of similar size. Only where the children have subtrees.
+  // A round too small to repay waking a thread (about count x attacks pairs) stays on this one.
+  const bool parallel = !helpers_.empty() && !in_parallel_ && nd.t < nd.end && count >= 2 &&
+                        (nd.depth == 1 || nd.depth == 2) &&
+                        count * frame(nd.depth).attacks.size() >= 2048;
+  if (!parallel) {
+    for (const Request& r : batch) search_child(nd, r);
+    return;
+  }
+  auto region = std::make_shared<Region>();
+  region->count = count;
+  const Node node = nd;
+  auto work = [region, &batch, node](Search& search) {
+    for (;;) {
+      const std::size_t i = region->next.fetch_add(1, std::memory_order_relaxed);
+      if (i >= region->count) return;
+      std::exception_ptr failure;
+      try {
+        if (!search.s_.failed.load(std::memory_order_relaxed)) search.search_child(node, batch[i]);
+      } catch (const Abandoned&) {
+        // Another worker failed first and holds the error.
+      } catch (...) {
+        search.s_.failed.store(true, std::memory_order_relaxed);
+        failure = std::current_exception();
+      }
+      const std::lock_guard<std::mutex> hold(region->lock);
+      if (failure && !region->error) region->error = failure;
+      if (++region->done == region->count) region->all_done.notify_all();
+    }
+  };
+  for (Search* helper : helpers_)
+    boost::asio::post(s_.workers->pool, [work, helper] { work(*helper); });
+  in_parallel_ = true;
+  work(*this);
+  in_parallel_ = false;
+  std::unique_lock<std::mutex> hold(region->lock);
+  region->all_done.wait(hold, [&] { return region->done == region->count; });
+  if (region->error) std::rethrow_exception(region->error);
+}
+
+// The defender's choice among the replies [first, last) of one attack (a min node): resolved
+// when its value is known to be below lo_a, at least hi_a, or exactly (tie rules applied); else
+// the child search it needs next. Replies are tried largest mask first.
+Progress Search::defender_choice(const Node& nd, Frame& f, ChildSet& set, const AttackerMove& mv,
+                                 bool key_energies, std::uint32_t first, std::uint32_t last,
+                                 double lo_a, double hi_a, bool other) const {
+  // A reply's child is looked up only when the scan reaches it: most scans stop at the first.
+  auto child_of = [&](std::uint32_t i) {
+    if (f.reply_child[i] == kUnlisted) {
+      const Mask r = f.replies[i];
+      f.reply_child[i] = set.find_or_add(
+          t_.spec.link.active(mv.action.normal, mv.action.strong, r), nd.spent_a + mv.cost,
+          nd.spent_d + t_.spec.cost_recover * popcount(r), key_energies);
+    }
+    return f.reply_child[i];
+  };
+  const bool prune = t_.prune;
+  const double low = lo_a > -kInf ? below(lo_a) : -kInf;
+  double beta = kInf;
+  double least = kInf;
+  bool all_high = true;
+  for (std::uint32_t i = last; i-- > first;) {
+    Child& c = set.children[child_of(i)];
+    const double high = prune ? std::min(hi_a, above(beta)) : kInf;
+    if (!c.seen || !(c.exact || c.w_max < low || c.w_min > high))
+      return {false, Kind::exact, 0.0, 0, {&set, f.reply_child[i], low, high, other}};
+    if (c.exact) {
+      if (up(c.w) < lo_a) return {true, Kind::at_most, up(c.w), 0, {}};
+      beta = std::min(beta, c.w);
+      least = std::min(least, c.w);
+      if (c.w < hi_a) all_high = false;
+    } else if (c.w_max < low) {
+      return {true, Kind::at_most, up(c.w_max), 0, {}};
+    } else {
+      least = std::min(least, c.w_min);
+      if (c.w_min < hi_a) all_high = false;
+    }
+  }
+  if (all_high && hi_a < kInf) return {true, Kind::at_least, least, 0, {}};
+  // The tied set is among the exact replies once every other lies clearly above the best.
+  for (std::uint32_t i = last; i-- > first;) {
+    const Child& c = set.children[f.reply_child[i]];
+    if (!c.exact && !(c.w_min > above(beta)))
+      return {false, Kind::exact, 0.0, 0, {&set, f.reply_child[i], low, above(beta), other}};
+  }
+  f.candidates.clear();
+  f.picks.clear();
+  for (std::uint32_t i = first; i < last; ++i) {
+    const Child& c = set.children[f.reply_child[i]];
+    if (!c.exact) continue;
+    const Mask r = f.replies[i];
+    f.candidates.push_back({c.w, popcount(r), t_.spec.cost_recover * popcount(r)});
+    f.picks.push_back(i);
+  }
+  const std::size_t pick = choose(f.candidates, /*maximise=*/false, nd.rich_d);
+  return {true, Kind::exact, f.candidates[pick].value, f.replies[f.picks[pick]], {}};
+}
+
+// One step of one attack: list its replies (and settle the opponent's choice of reply when that
+// is made in the opponent's game), then the defender's choice in this game.
+Progress Search::advance(const Node& nd, Frame& f, AttackState& a, double lo_a, double hi_a) {
+  const AttackerMove& mv = *a.move;
+  if (nd.defender_elsewhere && !a.q_done) {
+    if (!a.listed) {
+      a.q_first = static_cast<std::uint32_t>(f.replies.size());
+      list_replies(f, a.down, nd.limit_d);
+      a.q_last = static_cast<std::uint32_t>(f.replies.size());
+      f.reply_child.resize(f.replies.size(), kUnlisted);
+      a.listed = true;
+    }
+    // The opponent's reply is its exact choice in its own game: no window.
+    const Progress q = defender_choice(nd, f, f.other, mv, nd.q_end != nd.t, a.q_first, a.q_last,
+                                       -kInf, kInf, true);
+    if (!q.resolved) return q;
+    a.q_done = true;
+    a.q_reply = q.reply;
+    a.first = static_cast<std::uint32_t>(f.replies.size());
+    f.replies.push_back(q.reply);
+    f.reply_child.push_back(kUnlisted);
+    a.last = a.first + 1;
+  }
+  if (!a.listed) {
+    a.first = static_cast<std::uint32_t>(f.replies.size());
+    if (nd.defender_chooses)
+      list_replies(f, a.down, nd.limit_d);
+    else
+      f.replies.push_back(nd.known_recover);
+    a.last = static_cast<std::uint32_t>(f.replies.size());
+    f.reply_child.resize(f.replies.size(), kUnlisted);
+    a.listed = true;
+  }
+  return defender_choice(nd, f, f.own, mv, !nd.last, a.first, a.last, lo_a, hi_a, false);
+}
+
+Result Search::solve(const double* x, int depth, double spent_a, double spent_d, Step t, Step end,
+                     bool own, double lo, double hi) {
+  if (t > end) return {};
+  count_node();
+  const JamGame& game = t_.game;
+  const Role decider = game.deciding();
+  if (!t_.prune || lo < 0.0) lo = -kInf;  // no value is below 0
+  if (!t_.prune) hi = kInf;
+  // The opponent's free move is fixed by a different game when its horizon ends before ours.
+  const Step q_end = game.opponent_game_end(t);
+  const bool q_elsewhere = own && q_end != end;
+  Frame& f = frame(depth);
+
+  f.attacks.clear();
+  f.replies.clear();
+  f.reply_child.clear();
+  f.own.reset(state_size_);
+  f.other.reset(state_size_);
   bool attacker_chooses = true;
   if (own) {
-    if (auto known = game_.known_move(Role::attacker, t)) {
-      attacks.push_back({*known, 0, game_.attacker_cost(*known)});
+    if (auto known = game.known_move(Role::attacker, t)) {
+      f.fixed = {*known, 0, game.attacker_cost(*known)};
       attacker_chooses = false;
     } else if (decider == Role::defender && q_elsewhere) {
-      const NodeResult q = solve(x, spent_a, spent_d, t, q_end, false);
-      attacks.push_back({q.attack, 0, game_.attacker_cost(q.attack)});
+      const Result q = solve(x, depth + 1, spent_a, spent_d, t, q_end, false, -kInf, kInf);
+      f.fixed = {q.attack, 0, game.attacker_cost(q.attack)};
       attacker_chooses = false;
     }
   }
-  if (attacker_chooses) game_.attacker_moves(t, spent_a, attacks);
-
-  const std::optional<Action> known_defence =
-      own ? game_.known_move(Role::defender, t) : std::nullopt;
-  const bool defender_elsewhere = decider == Role::attacker && q_elsewhere && !known_defence;
-
-  std::vector<Child> cache;        // children in this game
-  std::vector<Child> other_cache;  // children in the opponent's zero-sum game
-  std::vector<Candidate> candidates;
-  std::vector<Mask> replies;
-  candidates.reserve(attacks.size());
-  replies.reserve(attacks.size());
-  for (const AttackerMove& a : attacks) {
-    Mask reply = 0;
-    double value = 0.0;
-    if (known_defence) {
-      reply = known_defence->recover;
-      value = child_value(x, spent_a, spent_d, t, a.action, reply, end, own, cache);
-    } else if (defender_elsewhere) {
-      reply = defender_reply(x, spent_a, spent_d, t, a.action, q_end, false, other_cache).first;
-      value = child_value(x, spent_a, spent_d, t, a.action, reply, end, own, cache);
-    } else {
-      std::tie(reply, value) = defender_reply(x, spent_a, spent_d, t, a.action, end, own, cache);
+  if (attacker_chooses) {
+    const EnergyParams& e = t_.spec.player(Role::attacker).energy;
+    const std::vector<AttackerMove>& all = game.all_attacker_moves();
+    // by_cost is dearest first: the affordable moves are a suffix of it.
+    auto from = std::partition_point(t_.by_cost.begin(), t_.by_cost.end(), [&](std::uint32_t i) {
+      return !e.affordable(spent_a, t, all[i].cost);
+    });
+    for (auto it = from; it != t_.by_cost.end(); ++it) {
+      AttackState s;
+      s.move = &all[*it];
+      s.index = *it;
+      s.down = t_.down[*it];
+      f.attacks.push_back(s);
     }
-    candidates.push_back({value, a.count, a.cost});
-    replies.push_back(reply);
+  } else {
+    AttackState s;
+    s.move = &f.fixed;
+    s.down = t_.spec.link.recoverable_mask(f.fixed.action.normal, f.fixed.action.strong);
+    f.attacks.push_back(s);
   }
-  const std::size_t pick =
-      attacker_chooses
-          ? choose(candidates, /*maximise=*/true, game_.rich(Role::attacker, t, spent_a))
-          : 0;
-  return {candidates[pick].value, attacks[pick].action, replies[pick]};
+
+  Node nd{};
+  nd.x = x;
+  nd.depth = depth;
+  nd.spent_a = spent_a;
+  nd.spent_d = spent_d;
+  nd.t = t;
+  nd.end = end;
+  nd.q_end = q_end;
+  nd.own = own;
+  bool known_defence = false;
+  if (own)
+    if (const std::optional<Action> known = game.known_move(Role::defender, t)) {
+      known_defence = true;
+      nd.known_recover = known->recover;
+    }
+  nd.defender_elsewhere = decider == Role::attacker && q_elsewhere && !known_defence;
+  nd.defender_chooses = !known_defence && !nd.defender_elsewhere;
+  nd.rich_d = game.rich(Role::defender, t, spent_d);
+  const double budget_d = t_.spec.player(Role::defender).energy.supply(t) - spent_d;
+  nd.limit_d = budget_d + kEnergyTolerance < 0.0
+                   ? -1.0
+                   : (budget_d + kEnergyTolerance) / t_.spec.cost_recover;
+  nd.last = t == end;
+
+  // The attacker's side: alpha is the best exact value so far; an attack known to be below
+  // below(alpha) is out of the tied set, one known to reach hi_a cuts the node (V >= hi).
+  const double hi_a = hi < kInf ? above(hi) : kInf;
+  double alpha = -kInf;
+  auto lo_for = [&] { return t_.prune && alpha > -kInf ? std::max(lo, below(alpha)) : lo; };
+  auto settle = [&](AttackState& a, const Progress& p) {
+    a.resolved = true;
+    a.kind = p.kind;
+    a.value = p.value;
+    a.reply = p.reply;
+    if (p.kind == Kind::exact) alpha = std::max(alpha, p.value);
+  };
+  auto cut = [&](const AttackState& a) {
+    Result r;
+    r.kind = Kind::at_least;
+    r.value = down(a.value);
+    return r;
+  };
+  // Drives one attack to a resolution, one child at a time.
+  auto drive = [&](AttackState& a) {
+    for (;;) {
+      const Progress p = advance(nd, f, a, lo_for(), hi_a);
+      if (p.resolved) {
+        settle(a, p);
+        return;
+      }
+      search_child(nd, p.request);
+    }
+  };
+
+  const bool rounds = depth <= 2 && f.attacks.size() > 1;
+  if (!rounds) {
+    for (AttackState& a : f.attacks) {
+      drive(a);
+      if (a.kind == Kind::at_least) return cut(a);
+    }
+  } else {
+    // The first attack alone sets alpha; then every open attack asks for one child per round.
+    drive(f.attacks.front());
+    if (f.attacks.front().kind == Kind::at_least) return cut(f.attacks.front());
+    for (;;) {
+      f.batch.clear();
+      for (std::size_t i = 1; i < f.attacks.size(); ++i) {
+        AttackState& a = f.attacks[i];
+        if (a.resolved) continue;
+        const Progress p = advance(nd, f, a, lo_for(), hi_a);
+        if (p.resolved) {
+          settle(a, p);
+          if (a.kind == Kind::at_least) {
+            for (Child& c : f.own.children) c.batch = 0;
+            for (Child& c : f.other.children) c.batch = 0;
+            return cut(a);
+          }
+          continue;
+        }
+        // One search per child and round, with the widest window any attack asked for.
+        Child& c = p.request.set->children[p.request.child];
+        if (c.batch == 0) {
+          f.batch.push_back(p.request);
+          c.batch = static_cast<std::uint32_t>(f.batch.size());
+        } else {
+          Request& r = f.batch[c.batch - 1];
+          r.low = std::min(r.low, p.request.low);
+          r.high = std::max(r.high, p.request.high);
+        }
+      }
+      if (f.batch.empty()) break;
+      for (const Request& r : f.batch) r.set->children[r.child].batch = 0;
+      search_batch(nd, f.batch);
+    }
+  }
+
+  double top = -kInf;
+  for (const AttackState& a : f.attacks) top = std::max(top, a.value);
+  if (top < lo) {
+    Result r;
+    r.kind = Kind::at_most;
+    r.value = top;
+    return r;
+  }
+  // V is wanted exactly now. Attacks bounded only against lo, or against a smaller alpha, may
+  // still tie with the best: settle them against alpha alone (this can raise alpha, so repeat
+  // until nothing moves).
+  lo = -kInf;
+  for (bool again = true; again;) {
+    again = false;
+    for (AttackState& a : f.attacks) {
+      if (a.kind != Kind::at_most || a.value < below(alpha)) continue;
+      a.resolved = false;
+      drive(a);
+      if (a.kind == Kind::at_least) return cut(a);
+      again = true;
+    }
+  }
+  f.candidates.clear();
+  f.picks.clear();
+  // The tie rules over the exact attacks, in ascending (mask(S), mask(N)) order.
+  for (std::uint32_t i = 0; i < f.attacks.size(); ++i)
+    if (f.attacks[i].kind == Kind::exact) f.picks.push_back(i);
+  std::sort(f.picks.begin(), f.picks.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return f.attacks[a].index < f.attacks[b].index;
+  });
+  for (const std::uint32_t i : f.picks)
+    f.candidates.push_back({f.attacks[i].value, f.attacks[i].move->count, f.attacks[i].move->cost});
+  const std::size_t pick = attacker_chooses ? choose(f.candidates, /*maximise=*/true,
+                                                     game.rich(Role::attacker, t, spent_a))
+                                            : 0;
+  const AttackState& chosen = f.attacks[f.picks[pick]];
+  Result r;
+  r.kind = Kind::exact;
+  r.value = chosen.value;
+  r.attack = chosen.move->action;
+  r.recover = chosen.reply;
+  return r;
 }
 
 }  // namespace
 
+RollingHorizonPlanner::RollingHorizonPlanner(PlannerOptions options) : options_(options) {
+  if (options_.threads > 1) threads_ = std::make_shared<PlannerThreads>(options_.threads);
+}
+
 Plan RollingHorizonPlanner::plan(const Snapshot& snapshot, int steps) const {
   const JamGame game(snapshot);
-  Search search(game, options_.node_limit);
+  Shared shared(game, snapshot.x.cols(), options_.node_limit, threads_.get());
+  // One frame per stage of the window, twice over for the continuation games, plus the leaves.
+  const int max_depth = 2 * static_cast<int>(game.window_end() - game.root() + 2) + 2;
+  Search search(shared, max_depth);
+  std::vector<std::unique_ptr<Search>> helpers;
+  if (threads_) {
+    std::vector<Search*> others;
+    for (int i = 0; i < threads_->helpers; ++i) {
+      helpers.push_back(std::make_unique<Search>(shared, max_depth));
+      others.push_back(helpers.back().get());
+    }
+    search.set_helpers(std::move(others));
+  }
   Plan plan;
   State x = snapshot.x;
   double spent_a = snapshot.spent[static_cast<std::size_t>(index(Role::attacker))];
@@ -138,12 +852,14 @@ Plan RollingHorizonPlanner::plan(const Snapshot& snapshot, int steps) const {
   const bool attacker = snapshot.who == Role::attacker;
   for (int i = 0; i < steps; ++i) {
     const Step t = snapshot.k + i;
-    NodeResult r;
+    Result r;
     try {
-      r = search.solve(x, spent_a, spent_d, t, game.window_end(), true);
+      r = search.solve(x.data(), 0, spent_a, spent_d, t, game.window_end(), true, -kInf, kInf);
+      search.flush();
+      for (auto& h : helpers) h->flush();
     } catch (const PlannerLimitError& e) {
-      throw PlannerLimitError(std::string(to_string(snapshot.who)) + " decision at k=" +
-                              std::to_string(snapshot.k) + ": " + e.what() +
+      throw PlannerLimitError(std::string(to_string(snapshot.who)) +
+                              " decision at k=" + std::to_string(snapshot.k) + ": " + e.what() +
                               "; shorten the horizon, lower the energy budget (fewer simultaneous "
                               "actions) or raise planner.node_limit");
     }
@@ -170,7 +886,7 @@ Plan RollingHorizonPlanner::plan(const Snapshot& snapshot, int steps) const {
     spent_a += game.attacker_cost(r.attack);
     spent_d += game.defender_cost(r.recover);
   }
-  plan.nodes = search.nodes();
+  plan.nodes = shared.nodes.load();
   return plan;
 }
 
@@ -179,7 +895,8 @@ double tree_size_bound(const Snapshot& snapshot) {
   std::vector<AttackerMove> moves;
   game.attacker_moves(game.window_end(), snapshot.spent[0], moves);
   const GameSpec& g = game.spec();
-  const double budget_d = g.player(Role::defender).energy.supply(game.window_end()) - snapshot.spent[1];
+  const double budget_d =
+      g.player(Role::defender).energy.supply(game.window_end()) - snapshot.spent[1];
   const int fit = static_cast<int>((budget_d + kEnergyTolerance) / g.cost_recover);
   const double defender = std::pow(2.0, std::min(g.graph.edge_count(), std::max(fit, 0)));
   const double branching = static_cast<double>(moves.size()) * defender;

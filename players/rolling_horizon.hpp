@@ -3,6 +3,7 @@
 // rules of section 8. `plan` is a pure function of the snapshot.
 #pragma once
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -23,21 +24,28 @@ struct NodeResult {
   Mask recover = 0;    // defender's move at this stage (its reply to `attack`)
 };
 
+class PlannerThreads;
+
 class RollingHorizonPlanner {
  public:
-  explicit RollingHorizonPlanner(PlannerOptions options = {}) : options_(options) {}
+  // With options.threads > 1 the planner keeps that many threads (the caller's among them) for
+  // the whole of its life; the result never depends on how many.
+  explicit RollingHorizonPlanner(PlannerOptions options = {});
   // The decider's moves on its equilibrium path for steps k .. k + steps - 1.
   Plan plan(const Snapshot& snapshot, int steps) const;
 
  private:
   PlannerOptions options_;
+  std::shared_ptr<PlannerThreads> threads_;  // null with one thread
 };
 
 class RollingHorizonStrategy final : public Strategy {
  public:
   explicit RollingHorizonStrategy(PlannerOptions options) : planner_(options) {}
   const char* name() const override { return "rolling-horizon"; }
-  Plan decide(const Snapshot& snapshot, int steps) override { return planner_.plan(snapshot, steps); }
+  Plan decide(const Snapshot& snapshot, int steps) override {
+    return planner_.plan(snapshot, steps);
+  }
 
  private:
   RollingHorizonPlanner planner_;
