@@ -13,3 +13,11 @@ foreach(src ${JAMSIM_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   jamsim_test(${name} ${src})
 endforeach()
+
+# The plain baseline planner of bench/ checks the real one. bench/ is added after tests/ (or not
+# at all, without Google Benchmark), so whichever comes first defines the library.
+if(NOT TARGET jamsim_baseline)
+  add_library(jamsim_baseline ${CMAKE_SOURCE_DIR}/bench/baseline_planner.cpp)
+  target_link_libraries(jamsim_baseline PUBLIC jamsim_players PRIVATE jamsim_warnings)
+endif()
+target_link_libraries(test_baseline_planner PRIVATE jamsim_baseline)

@@ -1,0 +1,234 @@
+// Decision benchmarks: one exact decision of either player, by the real planner (1 and 2
+// threads) and by the plain baseline, over the paper's graph and a ladder of graphs. Before
+// anything is timed, every case the baseline can finish is planned by both and the plans are
+// compared; a difference fails the program. Cases too large for a planner (its node cap, or an
+// estimate far over it) are left out and listed on stderr.
+//
+// Own flags (before Google Benchmark's): --cases=quick|full|target, --baseline_nodes=N,
+// --planner_nodes=N. Benchmark names are decision/<case>/<planner|baseline|planner_t2>.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "bench/baseline_planner.hpp"
+#include "bench/cases.hpp"
+#include "players/rolling_horizon.hpp"
+#include "players/tie_break.hpp"
+
+namespace jamsim::bench {
+namespace {
+
+struct Settings {
+  std::string cases = "quick";
+  std::uint64_t baseline_nodes = 3'000'000;
+  std::uint64_t planner_nodes = 30'000'000;
+  std::string filter = ".";
+  bool threads_only_large = true;
+};
+
+std::vector<DecisionCase> case_list(const std::string& which) {
+  std::vector<DecisionCase> out;
+  auto both = [&](DecisionCase c) {
+    c.who = Role::attacker;
+    out.push_back(c);
+    c.who = Role::defender;
+    out.push_back(c);
+  };
+  const std::vector<Family> ladder = {Family::path, Family::cycle, Family::star, Family::complete,
+                                      Family::random};
+  if (which == "target") {
+    for (int m = 4; m <= 6; ++m)
+      for (const Family f : ladder)
+        for (int b = 1; b <= 3; ++b)
+          if (agents_for(f, m) > 0) both({f, m, 3, 3, b, Role::attacker});
+    both({Family::random, 15, 3, 3, 2, Role::attacker});
+    return out;
+  }
+  for (int h = 1; h <= 4; ++h)
+    for (int b = 1; b <= 3; ++b) {
+      both({Family::paper, 2, h, h, b, Role::attacker});
+      if (h > 1) both({Family::paper, 2, h, h - 1, b, Role::attacker});  // case 1's asymmetry
+    }
+  const bool full = which == "full";
+  const std::vector<int> ms = full ? std::vector<int>{2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12}
+                                   : std::vector<int>{2, 3, 4, 5, 6, 8, 10, 12};
+  for (const Family f : ladder)
+    for (const int m : ms) {
+      if (agents_for(f, m) == 0) continue;
+      for (int h = 1; h <= 4; ++h) {
+        // The quick set keeps every horizon on the random graphs and h = 3 on the others.
+        if (!full && f != Family::random && h != 3) continue;
+        for (int b = 1; b <= 3; ++b) both({f, m, h, h, b, Role::attacker});
+      }
+    }
+  for (int m = 4; m <= 6; ++m)
+    for (int b = 1; b <= 3; ++b) both({Family::random, m, 3, 2, b, Role::attacker});
+  both({Family::random, 15, 3, 3, 2, Role::attacker});
+  both({Family::random, 15, 3, 3, 1, Role::attacker});
+  return out;
+}
+
+// The root's move pairs: the baseline visits about the sum of its powers.
+double baseline_estimate(const Snapshot& s) {
+  const JamGame game(s);
+  std::vector<AttackerMove> attacks;
+  if (s.who == Role::defender)
+    attacks.push_back({*s.attacker_now, 0, 0.0});
+  else
+    game.attacker_moves(s.k, s.spent[0], attacks);
+  double pairs = 0.0;
+  std::vector<Mask> replies;
+  for (const AttackerMove& a : attacks) {
+    game.defender_moves(s.k, s.spent[1], a.action, replies);
+    pairs += static_cast<double>(replies.size());
+  }
+  // Later stages have at least the root's budget: use the full branching there.
+  std::vector<AttackerMove> all;
+  game.attacker_moves(s.k, s.spent[0], all);
+  const double full =
+      static_cast<double>(all.size()) * (pairs / static_cast<double>(attacks.size()));
+  const int h = s.spec->player(s.who).horizon;
+  double total = 1.0;
+  double level = pairs;
+  for (int d = 1; d < h; ++d) {
+    total += level;
+    level *= full;
+  }
+  return total;
+}
+
+bool same_plan(const Plan& a, const Plan& b) {
+  return a.actions == b.actions && a.has_value == b.has_value && ties(a.value, b.value);
+}
+
+struct Prepared {
+  DecisionCase c;
+  Snapshot snapshot;
+  std::uint64_t nodes = 0;
+  std::uint64_t baseline_nodes = 0;
+};
+
+int failures = 0;
+
+void register_case(const Settings& cfg, const DecisionCase& c) {
+  const std::string name = "decision/" + c.name();
+  const std::regex filter(cfg.filter);
+  // Matched as Google Benchmark will match them, with the /real_time suffix it appends.
+  const bool want_planner = std::regex_search(name + "/planner/real_time", filter);
+  const bool want_baseline = std::regex_search(name + "/baseline/real_time", filter);
+  const bool want_threads = std::regex_search(name + "/planner_t2/real_time", filter);
+  if (!want_planner && !want_baseline && !want_threads) return;
+
+  auto p = std::make_shared<Prepared>();
+  p->c = c;
+  p->snapshot = make_snapshot(c);
+  PlannerOptions capped;
+  capped.node_limit = cfg.planner_nodes;
+  Plan plan;
+  const auto started = std::chrono::steady_clock::now();
+  try {
+    plan = RollingHorizonPlanner(capped).plan(p->snapshot, 1);
+  } catch (const PlannerLimitError&) {
+    std::fprintf(stderr, "skipped %s: the planner exceeds %llu nodes\n", name.c_str(),
+                 static_cast<unsigned long long>(cfg.planner_nodes));
+    return;
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  p->nodes = plan.nodes;
+
+  bool baseline_ok = false;
+  if (baseline_estimate(p->snapshot) <= static_cast<double>(cfg.baseline_nodes)) {
+    try {
+      const Plan reference = BaselinePlanner(cfg.baseline_nodes).plan(p->snapshot, 1);
+      p->baseline_nodes = reference.nodes;
+      baseline_ok = true;
+      if (!same_plan(plan, reference)) {
+        ++failures;
+        std::fprintf(stderr, "PLANS DIFFER %s: planner value %.17g, baseline %.17g\n", name.c_str(),
+                     plan.value, reference.value);
+        return;
+      }
+    } catch (const PlannerLimitError&) {
+    }
+  }
+  if (!baseline_ok) std::fprintf(stderr, "no baseline for %s: over its node cap\n", name.c_str());
+
+  auto run = [p](benchmark::State& state, int threads, bool baseline) {
+    PlannerOptions options;
+    options.node_limit = UINT64_MAX;
+    options.threads = threads;
+    const RollingHorizonPlanner planner(options);
+    const BaselinePlanner reference;
+    std::uint64_t nodes = 0;
+    for (auto _ : state) {
+      const Plan result = baseline ? reference.plan(p->snapshot, 1) : planner.plan(p->snapshot, 1);
+      nodes = result.nodes;
+      benchmark::DoNotOptimize(result.value);
+    }
+    state.counters["nodes"] = static_cast<double>(nodes);
+    state.counters["nodes_per_s"] = benchmark::Counter(
+        static_cast<double>(nodes), benchmark::Counter::kIsIterationInvariantRate);
+  };
+  const double ms = seconds * 1e3;
+  auto unit = [ms](benchmark::internal::Benchmark* b) {
+    b->Unit(ms < 1.0 ? benchmark::kMicrosecond : benchmark::kMillisecond)->UseRealTime();
+  };
+  if (want_planner)
+    unit(benchmark::RegisterBenchmark((name + "/planner").c_str(),
+                                      [run](benchmark::State& s) { run(s, 1, false); }));
+  if (want_baseline && baseline_ok)
+    unit(benchmark::RegisterBenchmark((name + "/baseline").c_str(),
+                                      [run](benchmark::State& s) { run(s, 1, true); }));
+  // Two threads only pay where there is work to share.
+  if (want_threads && (!cfg.threads_only_large || seconds > 0.02))
+    unit(benchmark::RegisterBenchmark((name + "/planner_t2").c_str(),
+                                      [run](benchmark::State& s) { run(s, 2, false); }));
+}
+
+}  // namespace
+}  // namespace jamsim::bench
+
+int main(int argc, char** argv) {
+  jamsim::bench::Settings cfg;
+  std::vector<char*> rest;
+  for (int i = 0; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&](const char* flag) -> const char* {
+      const std::size_t n = std::strlen(flag);
+      return arg.compare(0, n, flag) == 0 ? argv[i] + n : nullptr;
+    };
+    if (const char* v = value("--cases=")) {
+      cfg.cases = v;
+    } else if (const char* b = value("--baseline_nodes=")) {
+      cfg.baseline_nodes = std::stoull(b);
+    } else if (const char* n = value("--planner_nodes=")) {
+      cfg.planner_nodes = std::stoull(n);
+    } else if (const char* t = value("--threads_everywhere")) {
+      (void)t;
+      cfg.threads_only_large = false;
+    } else {
+      if (const char* f = value("--benchmark_filter=")) cfg.filter = f;
+      rest.push_back(argv[i]);
+    }
+  }
+  for (const jamsim::bench::DecisionCase& c : jamsim::bench::case_list(cfg.cases))
+    jamsim::bench::register_case(cfg, c);
+  if (jamsim::bench::failures > 0) {
+    std::fprintf(stderr, "%d case(s) where the planner and the baseline disagree\n",
+                 jamsim::bench::failures);
+    return 1;
+  }
+  int count = static_cast<int>(rest.size());
+  benchmark::Initialize(&count, rest.data());
+  if (benchmark::ReportUnrecognizedArguments(count, rest.data())) return 2;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
