@@ -13,8 +13,18 @@ using Mask = std::uint64_t;
 // Masks are 64-bit words: scenarios with more edges (or nodes, in node mode) are refused at load.
 inline constexpr int kMaxMaskBits = 64;
 
+// Without a popcnt instruction in the target (the x86-64 baseline has none), std::popcount is a
+// call into libgcc that loops over a byte table; the planner counts bits in its innermost loops,
+// where that call was 9% of a decision. The inline bit-parallel count is a few instructions.
 inline int popcount(Mask m) {
+#if defined(__POPCNT__) || !(defined(__x86_64__) || defined(__i386__))
   return std::popcount(m);
+#else
+  m = m - ((m >> 1) & 0x5555555555555555ull);
+  m = (m & 0x3333333333333333ull) + ((m >> 2) & 0x3333333333333333ull);
+  m = (m + (m >> 4)) & 0x0F0F0F0F0F0F0F0Full;
+  return static_cast<int>((m * 0x0101010101010101ull) >> 56);
+#endif
 }
 
 inline Mask bit(int i) {
