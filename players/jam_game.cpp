@@ -22,7 +22,8 @@ void bounded_subsets(Mask universe, int limit, std::vector<Mask>& out) {
   auto grow = [&](auto&& self, std::size_t from, Mask current, int left) -> void {
     out.push_back(current);
     if (left == 0) return;
-    for (std::size_t i = from; i < bits.size(); ++i) self(self, i + 1, current | bit(bits[i]), left - 1);
+    for (std::size_t i = from; i < bits.size(); ++i)
+      self(self, i + 1, current | bit(bits[i]), left - 1);
   };
   grow(grow, 0, 0, limit);
   std::sort(out.begin(), out.end());
@@ -37,7 +38,10 @@ int fits(double budget, double unit) {
 }  // namespace
 
 JamGame::JamGame(const Snapshot& s)
-    : spec_(s.spec), who_(s.who), k_(s.k), known_(s.opponent_commitments),
+    : spec_(s.spec),
+      who_(s.who),
+      k_(s.k),
+      known_(s.opponent_commitments),
       attacker_now_(s.attacker_now) {
   const GameSpec& g = *spec_;
   end_ = k_ + g.player(who_).horizon - 1;

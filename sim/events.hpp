@@ -16,9 +16,15 @@ namespace jamsim {
 using Step = std::int64_t;
 
 enum class Role : unsigned char { attacker = 0, defender = 1 };
-inline const char* to_string(Role r) { return r == Role::attacker ? "attacker" : "defender"; }
-inline Role opponent(Role r) { return r == Role::attacker ? Role::defender : Role::attacker; }
-inline int index(Role r) { return static_cast<int>(r); }
+inline const char* to_string(Role r) {
+  return r == Role::attacker ? "attacker" : "defender";
+}
+inline Role opponent(Role r) {
+  return r == Role::attacker ? Role::defender : Role::attacker;
+}
+inline int index(Role r) {
+  return static_cast<int>(r);
+}
 
 // Self-addressed timers: a process schedules these for itself.
 struct DecisionDue {
@@ -56,10 +62,10 @@ struct ActionTaken {
 struct DecisionMade {
   Role who;
   Step k;
-  Step window_end;   // k + h - 1
-  Step commit_end;   // last step this decision commits
+  Step window_end;  // k + h - 1
+  Step commit_end;  // last step this decision commits
   std::string strategy;
-  std::vector<Action> plan;  // actions for k .. commit_end
+  std::vector<Action> plan;               // actions for k .. commit_end
   std::vector<Action> expected_opponent;  // the opponent's moves the plan expects (may be empty)
   bool has_value = false;
   double value = 0.0;
@@ -93,8 +99,8 @@ struct PeerEvent {
   std::string reason;    // fallback: what went wrong
 };
 
-using Payload = std::variant<DecisionDue, ActDue, SettleDue, MeasureDue, JamChanged,
-                             RecoveryChanged, ActionTaken, DecisionMade, LinksSettled,
-                             SwarmUpdated, PeerEvent>;
+using Payload =
+    std::variant<DecisionDue, ActDue, SettleDue, MeasureDue, JamChanged, RecoveryChanged,
+                 ActionTaken, DecisionMade, LinksSettled, SwarmUpdated, PeerEvent>;
 
 }  // namespace jamsim

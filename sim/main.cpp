@@ -22,11 +22,14 @@ int main(int argc, char** argv) {
   bool verbose = false;
   auto* run_cmd = app.add_subcommand("run", "run a scenario and write its trace");
   run_cmd->add_option("scenario", run.scenario, "scenario YAML file")->required();
-  run_cmd->add_option("--trace", run.trace, "trace file (JSON Lines; default <name>.trace.jsonl, - for stdout)");
+  run_cmd->add_option("--trace", run.trace,
+                      "trace file (JSON Lines; default <name>.trace.jsonl, - for stdout)");
   run_cmd->add_flag("--no-trace", run.no_trace, "write no trace");
   run_cmd->add_option("--series", run.series, "CSV series file, one row per step");
-  auto* steps_opt = run_cmd->add_option("--steps", steps, "number of steps (overrides the scenario)");
-  run_cmd->add_flag("--timings", run.timings, "record wall time of each decision (traces then differ)");
+  auto* steps_opt =
+      run_cmd->add_option("--steps", steps, "number of steps (overrides the scenario)");
+  run_cmd->add_flag("--timings", run.timings,
+                    "record wall time of each decision (traces then differ)");
   run_cmd->add_flag("-q,--quiet", quiet, "print nothing but errors");
   run_cmd->add_flag("-v,--verbose", verbose, "print more");
 

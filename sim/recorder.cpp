@@ -1,10 +1,10 @@
 #include "sim/recorder.hpp"
 
-#include <boost/uuid/detail/sha1.hpp>
 #include <fmt/format.h>
+#include <boost/uuid/detail/sha1.hpp>
 
-#include <numeric>
 #include <nlohmann/json.hpp>
+#include <numeric>
 
 #include "agents/clustering.hpp"
 #include "sim/version.hpp"
@@ -14,7 +14,9 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-Json edge_list(Mask m) { return Json(mask_to_list(m)); }
+Json edge_list(Mask m) {
+  return Json(mask_to_list(m));
+}
 
 Json state_json(const State& x) {
   Json out = Json::array();
@@ -145,7 +147,8 @@ void Recorder::write_header() {
   }
   write(j.dump());
   if (series_ != nullptr) {
-    std::string head = "k,normal,strong,recover,active,z,c,components,spent_A,spent_D,supply_A,supply_D,wasted_D";
+    std::string head =
+        "k,normal,strong,recover,active,z,c,components,spent_A,spent_D,supply_A,supply_D,wasted_D";
     for (Eigen::Index i = 0; i < scenario_.x0.rows(); ++i)
       for (Eigen::Index c = 0; c < scenario_.x0.cols(); ++c)
         head += scenario_.x0.cols() == 1 ? fmt::format(",x{}", i) : fmt::format(",x{}_{}", i, c);
@@ -264,10 +267,11 @@ void Recorder::write_step(Step k) {
   j["wasted_D"] = wasted_;
   write(j.dump());
   if (series_ != nullptr) {
-    std::string row = fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}", k, csv_list(current_.attack.normal),
-                                  csv_list(current_.attack.strong), csv_list(current_.defence.recover),
-                                  csv_list(current_.active), current_.z, current_.c, current_.components,
-                                  spent_[0], spent_[1], supply_[0], supply_[1], wasted_);
+    std::string row =
+        fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}", k, csv_list(current_.attack.normal),
+                    csv_list(current_.attack.strong), csv_list(current_.defence.recover),
+                    csv_list(current_.active), current_.z, current_.c, current_.components,
+                    spent_[0], spent_[1], supply_[0], supply_[1], wasted_);
     for (Eigen::Index i = 0; i < x_.rows(); ++i)
       for (Eigen::Index c = 0; c < x_.cols(); ++c) row += fmt::format(",{}", x_(i, c));
     series_->write_line(row);

@@ -41,8 +41,8 @@ struct PlayerConfig {
 using PlannerConfig = PlannerOptions;
 
 struct SummaryConfig {
-  Step window = 0;           // 0: max(lcm(T^A, T^D), 10) (MODEL.md section 9)
-  double cluster_tol = -1;   // < 0: 1e-6 * (1 + largest pairwise distance in X[0])
+  Step window = 0;          // 0: max(lcm(T^A, T^D), 10) (MODEL.md section 9)
+  double cluster_tol = -1;  // < 0: 1e-6 * (1 + largest pairwise distance in X[0])
 };
 
 struct Scenario {

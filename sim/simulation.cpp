@@ -64,7 +64,8 @@ class ProgressProcess final : public Process {
   }
   void handle(const Event& event, Kernel&) override {
     const auto now = Clock::now();
-    if (now - started_ < std::chrono::seconds(2) || now - last_ < std::chrono::milliseconds(500)) return;
+    if (now - started_ < std::chrono::seconds(2) || now - last_ < std::chrono::milliseconds(500))
+      return;
     last_ = now;
     shown_ = true;
     std::fprintf(stderr, "\rstep %lld/%lld", static_cast<long long>(event.key.step + 1),
@@ -114,7 +115,8 @@ void check_runnable(const Scenario& s, Step steps) {
     if (role == Role::defender) snap.attacker_now = Action{};
     if (tree_size_bound(snap) <= static_cast<double>(s.planner.node_limit)) continue;
     const int commit = static_cast<int>(
-        s.game->player(role).schedule.commitment_end(*first, s.game->player(role).horizon) - *first + 1);
+        s.game->player(role).schedule.commitment_end(*first, s.game->player(role).horizon) -
+        *first + 1);
     try {
       (void)RollingHorizonPlanner(s.planner).plan(snap, commit);
     } catch (const PlannerLimitError& e) {
