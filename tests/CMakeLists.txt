@@ -21,3 +21,10 @@ if(NOT TARGET jamsim_baseline)
   target_link_libraries(jamsim_baseline PUBLIC jamsim_players PRIVATE jamsim_warnings)
 endif()
 target_link_libraries(test_baseline_planner PRIVATE jamsim_baseline)
+
+# Formatting is part of the suite where clang-format is installed (scripts/setup.sh installs it).
+find_program(JAMSIM_CLANG_FORMAT NAMES clang-format-14 clang-format)
+if(JAMSIM_CLANG_FORMAT AND EXISTS ${CMAKE_SOURCE_DIR}/.git)
+  add_test(NAME Format.EveryTrackedFileMatchesClangFormat
+           COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-format.sh ${JAMSIM_CLANG_FORMAT})
+endif()
