@@ -533,6 +533,21 @@ std::string strong_gap(const Context& c) {
                      num(c.beta));
 }
 
+// The outcome of a necessary condition for consensus not to occur: when it fails, consensus is
+// implied; when it holds, nothing is (`holds_text` says why, in the scenario's terms).
+void necessary_for_no_consensus(Implication& im, bool holds, const std::string& holds_text) {
+  im.condition_holds = holds;
+  if (holds) {
+    im.implies = "nothing";
+    im.here = holds_text;
+  } else {
+    im.prediction = Prediction::consensus;
+    im.bound = 1;
+    im.implies = "consensus";
+    im.here = "the agents reach consensus.";
+  }
+}
+
 std::vector<Implication> edge_implications(const Context& c) {
   std::vector<Implication> out;
   const bool edge_mode = c.g.mode == AttackMode::edge;
@@ -558,18 +573,10 @@ std::vector<Implication> edge_implications(const Context& c) {
       im.applies = false;
       im.why_not = cheap_gap;
     }
-    im.condition_holds = at_least(c.ratio, c.facts.lambda);
-    if (*im.condition_holds) {
-      im.implies = "nothing";
-      im.here =
-          "the attacker can afford to keep a minimum cut jammed forever, so consensus may "
-          "or may not be prevented: nothing is implied.";
-    } else {
-      im.prediction = Prediction::consensus;
-      im.bound = 1;
-      im.implies = "consensus";
-      im.here = "the agents reach consensus.";
-    }
+    necessary_for_no_consensus(
+        im, at_least(c.ratio, c.facts.lambda),
+        "the attacker can afford to keep a minimum cut jammed forever, so consensus may or may "
+        "not be prevented: nothing is implied.");
     im.unit_cost = unit;
     out.push_back(im);
   }
@@ -775,16 +782,7 @@ std::vector<Implication> node_implications(const Context& c) {
       im.applies = false;
       im.why_not = cheap_gap;
     }
-    im.condition_holds = at_least(c.ratio, 1.0);
-    if (*im.condition_holds) {
-      im.implies = "nothing";
-      im.here = "nothing is implied.";
-    } else {
-      im.prediction = Prediction::consensus;
-      im.bound = 1;
-      im.implies = "consensus";
-      im.here = "the agents reach consensus.";
-    }
+    necessary_for_no_consensus(im, at_least(c.ratio, 1.0), "nothing is implied.");
     im.node_units = true;
     im.unit_cost = unit;
     out.push_back(im);
@@ -812,16 +810,7 @@ std::vector<Implication> node_implications(const Context& c) {
       im.applies = false;
       im.why_not = cheap_gap;
     }
-    im.condition_holds = at_least(c.ratio_bar, 1.0);
-    if (*im.condition_holds) {
-      im.implies = "nothing";
-      im.here = "nothing is implied.";
-    } else {
-      im.prediction = Prediction::consensus;
-      im.bound = 1;
-      im.implies = "consensus";
-      im.here = "the agents reach consensus.";
-    }
+    necessary_for_no_consensus(im, at_least(c.ratio_bar, 1.0), "nothing is implied.");
     im.node_units = true;
     im.unit_cost = unit;
     out.push_back(im);
