@@ -103,11 +103,16 @@ struct Tables {
 
 // State shared by every worker of one plan(): the node count and the limit, the thread pool.
 struct Shared {
-  Shared(const JamGame& g, Eigen::Index dims, std::uint64_t node_limit, PlannerThreads* w)
-      : tables(g, dims), limit(node_limit), workers(w) {}
+  Shared(const JamGame& g, Eigen::Index dims, const PlannerOptions& options, PlannerThreads* w)
+      : tables(g, dims),
+        limit(options.node_limit),
+        parallel_min_work(options.parallel_min_work),
+        workers(w) {}
   Tables tables;
   std::uint64_t limit;
+  std::size_t parallel_min_work;
   PlannerThreads* workers;
+  std::uint64_t parallel_rounds = 0;  // written by the planning thread only
   std::atomic<std::uint64_t> nodes{0};
   std::atomic<bool> failed{false};
 };
@@ -256,6 +261,7 @@ struct Frame {
   std::vector<Candidate> candidates;
   std::vector<std::uint32_t> picks;
   std::vector<Request> batch;
+  std::vector<std::uint32_t> claim_order;  // a parallel round's children, largest first
   AttackerMove fixed;
 };
 
@@ -358,6 +364,7 @@ class Search {
   std::vector<Search*> helpers_;  // other workers' searches, used from depth 0 and 1 only
   std::vector<Mask> group_keys_;  // c of each active set met, by open addressing
   std::vector<double> group_values_;
+  std::vector<double> claim_size_;  // scratch of search_batch
   std::size_t group_count_ = 0;
 };
 
@@ -498,27 +505,53 @@ struct Region {
 
 void Search::search_batch(const Node& nd, std::vector<Request>& batch) {
   const std::size_t count = batch.size();
-  // Parallel at depth 1 only: the root's branches differ too much in size (an attacker that
-  // saves its energy has a far larger subtree than one that spends it), while a depth-1 node's
-  // rounds hold many children of similar size. Only where the children have subtrees.
-  // A round too small to repay waking a thread (about count x attacks pairs) stays on this one.
+  // Parallel at depths 1 and 2 only, where the children have subtrees: a root round holds few
+  // children of very different sizes (an attacker that saves its energy has a far larger
+  // subtree than one that spends it), while a depth-1 or depth-2 round holds many. A round too
+  // small to repay waking a thread (count x attacks below parallel_min_work) stays on this one.
   const bool parallel = !helpers_.empty() && !in_parallel_ && nd.t < nd.end && count >= 2 &&
                         (nd.depth == 1 || nd.depth == 2) &&
-                        count * frame(nd.depth).attacks.size() >= 2048;
+                        count * frame(nd.depth).attacks.size() >= s_.parallel_min_work;
   if (!parallel) {
     for (const Request& r : batch) search_child(nd, r);
     return;
   }
+  // Claim the largest searches first, or the last one claimed (often the child where the
+  // attacker saved its energy, with the most attacks left) keeps one thread busy while the other
+  // waits. The order changes only which thread searches a child, never what a search finds.
+  std::vector<std::uint32_t>& order = frame(nd.depth).claim_order;
+  order.resize(count);
+  {
+    std::vector<double>& size = claim_size_;
+    size.resize(count);
+    const EnergyParams& e = t_.spec.player(Role::attacker).energy;
+    const std::vector<AttackerMove>& all = t_.game.all_attacker_moves();
+    for (std::size_t i = 0; i < count; ++i) {
+      const Request& r = batch[i];
+      const Child& c = r.set->children[r.child];
+      const Step end = r.other ? nd.q_end : nd.end;
+      const auto affordable =
+          t_.by_cost.end() -
+          std::partition_point(t_.by_cost.begin(), t_.by_cost.end(), [&](std::uint32_t m) {
+            return !e.affordable(c.spent_a, nd.t + 1, all[m].cost);
+          });
+      size[i] = static_cast<double>(affordable) * static_cast<double>(end - nd.t);
+      order[i] = static_cast<std::uint32_t>(i);
+    }
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return size[a] > size[b]; });
+  }
   auto region = std::make_shared<Region>();
   region->count = count;
   const Node node = nd;
-  auto work = [region, &batch, node](Search& search) {
+  auto work = [region, &batch, &order, node](Search& search) {
     for (;;) {
       const std::size_t i = region->next.fetch_add(1, std::memory_order_relaxed);
       if (i >= region->count) return;
       std::exception_ptr failure;
       try {
-        if (!search.s_.failed.load(std::memory_order_relaxed)) search.search_child(node, batch[i]);
+        if (!search.s_.failed.load(std::memory_order_relaxed))
+          search.search_child(node, batch[order[i]]);
       } catch (const Abandoned&) {
         // Another worker failed first and holds the error.
       } catch (...) {
@@ -532,6 +565,7 @@ void Search::search_batch(const Node& nd, std::vector<Request>& batch) {
   };
   for (Search* helper : helpers_)
     boost::asio::post(s_.workers->pool, [work, helper] { work(*helper); });
+  ++s_.parallel_rounds;
   in_parallel_ = true;
   work(*this);
   in_parallel_ = false;
@@ -832,7 +866,7 @@ RollingHorizonPlanner::RollingHorizonPlanner(PlannerOptions options) : options_(
 
 Plan RollingHorizonPlanner::plan(const Snapshot& snapshot, int steps) const {
   const JamGame game(snapshot);
-  Shared shared(game, snapshot.x.cols(), options_.node_limit, threads_.get());
+  Shared shared(game, snapshot.x.cols(), options_, threads_.get());
   // One frame per stage of the window, twice over for the continuation games, plus the leaves.
   const int max_depth = 2 * static_cast<int>(game.window_end() - game.root() + 2) + 2;
   Search search(shared, max_depth);
@@ -887,6 +921,7 @@ Plan RollingHorizonPlanner::plan(const Snapshot& snapshot, int steps) const {
     spent_d += game.defender_cost(r.recover);
   }
   plan.nodes = shared.nodes.load();
+  plan.parallel_rounds = shared.parallel_rounds;
   return plan;
 }
 

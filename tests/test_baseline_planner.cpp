@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bench/baseline_planner.hpp"
+#include "bench/cases.hpp"
 #include "players/rolling_horizon.hpp"
 #include "players/tie_break.hpp"
 
@@ -166,10 +167,12 @@ TEST(BaselinePlanner, RealPlannerChoosesTheSamePlansOnRandomDecisions) {
   const RollingHorizonPlanner planner;
   PlannerOptions two;
   two.threads = 2;
+  two.parallel_min_work = 0;  // every eligible round on both threads, however small
   const RollingHorizonPlanner threaded(two);
   const BaselinePlanner baseline(kBaselineNodes);
   int compared = 0;
   int bit_equal = 0;
+  std::uint64_t parallel_rounds = 0;
   for (int i = 0; i < kDecisions; ++i) {
     const Decision d = random_decision(rng);
     Plan expected;
@@ -194,13 +197,47 @@ TEST(BaselinePlanner, RealPlannerChoosesTheSamePlansOnRandomDecisions) {
       ASSERT_EQ(par.actions, got.actions) << where;
       ASSERT_EQ(par.value, got.value) << where;
       ASSERT_EQ(par.nodes, got.nodes) << where;
+      ASSERT_EQ(got.parallel_rounds, 0u) << where;
+      parallel_rounds += par.parallel_rounds;
     }
   }
-  std::printf("compared %d of %d random decisions\n", compared, kDecisions);
+  std::printf("compared %d of %d random decisions; %llu rounds ran on two threads\n", compared,
+              kDecisions, static_cast<unsigned long long>(parallel_rounds));
+  // The two-thread comparisons must have gone through the parallel path, or they test nothing.
+  EXPECT_GT(parallel_rounds, 100u);
   // The skipped share must stay small, or the test has stopped testing.
   EXPECT_GE(compared, kDecisions * 3 / 4) << "only " << compared << " decisions compared";
   // Both searches add the same doubles in the same order: the values are equal, not just close.
   EXPECT_EQ(bit_equal, compared);
+}
+
+// The benchmark's larger decisions, with the default threshold: two threads search their rounds
+// in parallel (largest children first) and must find exactly what one thread finds.
+TEST(BaselinePlanner, TwoThreadsPlanLargeDecisionsExactlyAsOne) {
+  PlannerOptions two;
+  two.threads = 2;
+  const RollingHorizonPlanner one_thread;
+  const RollingHorizonPlanner two_threads(two);
+  std::uint64_t rounds = 0;
+  for (const Role who : {Role::attacker, Role::defender})
+    for (const int m : {8, 10}) {
+      bench::DecisionCase c;
+      c.family = bench::Family::random;
+      c.m = m;
+      c.horizon = c.opponent_horizon = 3;
+      c.budget = 2;
+      c.who = who;
+      const Snapshot snapshot = bench::make_snapshot(c);
+      const Plan a = one_thread.plan(snapshot, 2);
+      const Plan b = two_threads.plan(snapshot, 2);
+      ASSERT_EQ(b.actions, a.actions) << c.name();
+      ASSERT_EQ(b.expected_opponent, a.expected_opponent) << c.name();
+      ASSERT_EQ(b.value, a.value) << c.name();
+      ASSERT_EQ(b.nodes, a.nodes) << c.name();
+      EXPECT_EQ(a.parallel_rounds, 0u);
+      rounds += b.parallel_rounds;
+    }
+  EXPECT_GT(rounds, 0u) << "no round of these decisions was large enough to run in parallel";
 }
 
 }  // namespace
