@@ -88,6 +88,15 @@ double Graph::group_index(Mask active) const {
   return static_cast<double>(sum - static_cast<long long>(n_) * n_);
 }
 
+int max_degree(int agents, const std::vector<Edge>& edges) {
+  std::vector<int> degree(static_cast<std::size_t>(std::max(agents, 0)), 0);
+  for (const Edge& e : edges) {
+    ++degree[static_cast<std::size_t>(e.u)];
+    ++degree[static_cast<std::size_t>(e.v)];
+  }
+  return degree.empty() ? 0 : *std::max_element(degree.begin(), degree.end());
+}
+
 std::vector<double> Graph::weight_sums() const {
   std::vector<double> sums(static_cast<std::size_t>(n_), 0.0);
   for (std::size_t e = 0; e < edges_.size(); ++e) {

@@ -15,6 +15,10 @@ struct Edge {
   int v = 0;
 };
 
+// The largest number of edges at any of `agents` agents (before a Graph exists: equal weights
+// that keep every agent's sum below 1 are chosen from it).
+int max_degree(int agents, const std::vector<Edge>& edges);
+
 class Graph {
  public:
   Graph() = default;

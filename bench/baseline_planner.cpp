@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "players/equilibrium_path.hpp"
 #include "players/tie_break.hpp"
 
 namespace jamsim {
@@ -109,35 +110,10 @@ class Enumeration {
 Plan BaselinePlanner::plan(const Snapshot& snapshot, int steps) const {
   const JamGame game(snapshot);
   Enumeration search(game, node_limit_);
-  Plan plan;
-  State x = snapshot.x;
-  double spent_a = snapshot.spent[static_cast<std::size_t>(index(Role::attacker))];
-  double spent_d = snapshot.spent[static_cast<std::size_t>(index(Role::defender))];
-  const bool attacker = snapshot.who == Role::attacker;
-  for (int i = 0; i < steps; ++i) {
-    const Outcome r = search.solve(x, spent_a, spent_d, snapshot.k + i, game.window_end(), true);
-    if (i == 0) {
-      plan.has_value = true;
-      plan.value = attacker ? r.value : -r.value;
-    }
-    Action own;
-    if (attacker)
-      own = r.attack;
-    else
-      own.recover = r.recover;
-    plan.actions.push_back(own);
-    Action other;
-    if (attacker)
-      other.recover = r.recover;
-    else
-      other = r.attack;
-    plan.expected_opponent.push_back(other);
-    State next;
-    game.stage(x, r.attack, r.recover, next);
-    x = std::move(next);
-    spent_a += game.attacker_cost(r.attack);
-    spent_d += game.defender_cost(r.recover);
-  }
+  Plan plan = follow_equilibrium_path(
+      game, snapshot, steps, [&](const State& x, double spent_a, double spent_d, Step t) {
+        return search.solve(x, spent_a, spent_d, t, game.window_end(), true);
+      });
   plan.nodes = search.nodes();
   return plan;
 }

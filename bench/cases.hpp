@@ -106,13 +106,8 @@ inline Graph make_graph(Family f, int m, std::uint32_t seed = 1) {
     }
   }
   // Equal weights that keep every agent's sum below 1 (0.25 on the paper's path).
-  std::vector<int> degree(static_cast<std::size_t>(n), 0);
-  for (const Edge& e : edges) {
-    ++degree[static_cast<std::size_t>(e.u)];
-    ++degree[static_cast<std::size_t>(e.v)];
-  }
-  const int max_degree = *std::max_element(degree.begin(), degree.end());
-  const double w = f == Family::paper ? 0.25 : 1.0 / (max_degree + 1);
+  const int most = max_degree(n, edges);
+  const double w = f == Family::paper ? 0.25 : 1.0 / (most + 1);
   return Graph(n, edges, std::vector<double>(edges.size(), w));
 }
 

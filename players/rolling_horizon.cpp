@@ -15,6 +15,7 @@
 #include <mutex>
 #include <vector>
 
+#include "players/equilibrium_path.hpp"
 #include "players/tie_break.hpp"
 
 namespace jamsim {
@@ -99,6 +100,16 @@ struct Tables {
   std::vector<std::uint32_t> by_cost;  // move indices, dearest first, larger masks first
   bool needs_group_index = true;
   bool prune = true;  // values are never negative, so the margins above hold
+
+  // The attacks affordable at stage t after `spent`: by_cost is dearest first, so they are the
+  // suffix of it that starts here.
+  std::vector<std::uint32_t>::const_iterator first_affordable(double spent, Step t) const {
+    const EnergyParams& e = spec.player(Role::attacker).energy;
+    const std::vector<AttackerMove>& all = game.all_attacker_moves();
+    return std::partition_point(by_cost.begin(), by_cost.end(), [&](std::uint32_t i) {
+      return !e.affordable(spent, t, all[i].cost);
+    });
+  }
 };
 
 // State shared by every worker of one plan(): the node count and the limit, the thread pool.
@@ -524,17 +535,11 @@ void Search::search_batch(const Node& nd, std::vector<Request>& batch) {
   {
     std::vector<double>& size = claim_size_;
     size.resize(count);
-    const EnergyParams& e = t_.spec.player(Role::attacker).energy;
-    const std::vector<AttackerMove>& all = t_.game.all_attacker_moves();
     for (std::size_t i = 0; i < count; ++i) {
       const Request& r = batch[i];
       const Child& c = r.set->children[r.child];
       const Step end = r.other ? nd.q_end : nd.end;
-      const auto affordable =
-          t_.by_cost.end() -
-          std::partition_point(t_.by_cost.begin(), t_.by_cost.end(), [&](std::uint32_t m) {
-            return !e.affordable(c.spent_a, nd.t + 1, all[m].cost);
-          });
+      const auto affordable = t_.by_cost.end() - t_.first_affordable(c.spent_a, nd.t + 1);
       size[i] = static_cast<double>(affordable) * static_cast<double>(end - nd.t);
       order[i] = static_cast<std::uint32_t>(i);
     }
@@ -698,13 +703,8 @@ Result Search::solve(const double* x, int depth, double spent_a, double spent_d,
     }
   }
   if (attacker_chooses) {
-    const EnergyParams& e = t_.spec.player(Role::attacker).energy;
     const std::vector<AttackerMove>& all = game.all_attacker_moves();
-    // by_cost is dearest first: the affordable moves are a suffix of it.
-    auto from = std::partition_point(t_.by_cost.begin(), t_.by_cost.end(), [&](std::uint32_t i) {
-      return !e.affordable(spent_a, t, all[i].cost);
-    });
-    for (auto it = from; it != t_.by_cost.end(); ++it) {
+    for (auto it = t_.first_affordable(spent_a, t); it != t_.by_cost.end(); ++it) {
       AttackState s;
       s.move = &all[*it];
       s.index = *it;
@@ -879,47 +879,21 @@ Plan RollingHorizonPlanner::plan(const Snapshot& snapshot, int steps) const {
     }
     search.set_helpers(std::move(others));
   }
-  Plan plan;
-  State x = snapshot.x;
-  double spent_a = snapshot.spent[static_cast<std::size_t>(index(Role::attacker))];
-  double spent_d = snapshot.spent[static_cast<std::size_t>(index(Role::defender))];
-  const bool attacker = snapshot.who == Role::attacker;
-  for (int i = 0; i < steps; ++i) {
-    const Step t = snapshot.k + i;
-    Result r;
-    try {
-      r = search.solve(x.data(), 0, spent_a, spent_d, t, game.window_end(), true, -kInf, kInf);
-      search.flush();
-      for (auto& h : helpers) h->flush();
-    } catch (const PlannerLimitError& e) {
-      throw PlannerLimitError(std::string(to_string(snapshot.who)) +
-                              " decision at k=" + std::to_string(snapshot.k) + ": " + e.what() +
-                              "; shorten the horizon, lower the energy budget (fewer simultaneous "
-                              "actions) or raise planner.node_limit");
-    }
-    if (i == 0) {
-      plan.has_value = true;
-      plan.value = attacker ? r.value : -r.value;
-    }
-    Action own;
-    if (attacker)
-      own = r.attack;
-    else
-      own.recover = r.recover;
-    plan.actions.push_back(own);
-    Action other;
-    if (attacker)
-      other.recover = r.recover;
-    else
-      other = r.attack;
-    plan.expected_opponent.push_back(other);
-    // Follow the equilibrium path: the decider's move, the opponent's modelled reply, the state.
-    State next;
-    game.stage(x, r.attack, r.recover, next);
-    x = std::move(next);
-    spent_a += game.attacker_cost(r.attack);
-    spent_d += game.defender_cost(r.recover);
-  }
+  Plan plan = follow_equilibrium_path(
+      game, snapshot, steps, [&](const State& x, double spent_a, double spent_d, Step t) {
+        try {
+          const Result r =
+              search.solve(x.data(), 0, spent_a, spent_d, t, game.window_end(), true, -kInf, kInf);
+          search.flush();
+          for (auto& h : helpers) h->flush();
+          return r;
+        } catch (const PlannerLimitError& e) {
+          throw PlannerLimitError(std::string(to_string(snapshot.who)) +
+                                  " decision at k=" + std::to_string(snapshot.k) + ": " + e.what() +
+                                  "; shorten the horizon, lower the energy budget (fewer "
+                                  "simultaneous actions) or raise planner.node_limit");
+        }
+      });
   plan.nodes = shared.nodes.load();
   plan.parallel_rounds = shared.parallel_rounds;
   return plan;

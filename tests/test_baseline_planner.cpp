@@ -15,16 +15,13 @@
 #include "bench/cases.hpp"
 #include "players/rolling_horizon.hpp"
 #include "players/tie_break.hpp"
+#include "support/random_scenario.hpp"
 
 namespace jamsim {
 namespace {
 
-int pick(std::mt19937& rng, int lo, int hi) {
-  return std::uniform_int_distribution<int>(lo, hi)(rng);
-}
-double uniform(std::mt19937& rng, double lo, double hi) {
-  return std::uniform_real_distribution<double>(lo, hi)(rng);
-}
+using testing::pick;
+using testing::uniform;
 
 // A connected graph with m edges (2 <= m <= 6) on as few or as many agents as that allows.
 Graph random_graph(std::mt19937& rng, int m) {
@@ -45,17 +42,12 @@ Graph random_graph(std::mt19937& rng, int m) {
     if (u != v && !present(u, v)) edges.push_back({u, v});
   }
   std::shuffle(edges.begin(), edges.end(), rng);
-  std::vector<int> degree(static_cast<std::size_t>(n), 0);
-  for (const Edge& e : edges) {
-    ++degree[static_cast<std::size_t>(e.u)];
-    ++degree[static_cast<std::size_t>(e.v)];
-  }
-  const int max_degree = *std::max_element(degree.begin(), degree.end());
+  const int most = max_degree(n, edges);
   std::vector<double> weights;
   // Quarter-multiples make exact ties common; random weights make near-ties.
   const bool round = pick(rng, 0, 1) == 0;
   for (std::size_t e = 0; e < edges.size(); ++e)
-    weights.push_back(round ? 0.25 / max_degree : uniform(rng, 0.05, 0.9 / max_degree));
+    weights.push_back(round ? 0.25 / most : uniform(rng, 0.05, 0.9 / most));
   return Graph(n, edges, weights);
 }
 

@@ -42,15 +42,9 @@ inline Graph random_graph(std::mt19937& rng, int n, int max_edges) {
     });
     if (!seen) edges.push_back({u, v});
   }
-  std::vector<int> degree(static_cast<std::size_t>(n), 0);
-  for (const Edge& e : edges) {
-    ++degree[static_cast<std::size_t>(e.u)];
-    ++degree[static_cast<std::size_t>(e.v)];
-  }
-  const int max_degree = *std::max_element(degree.begin(), degree.end());
+  const int most = max_degree(n, edges);
   std::vector<double> weights;
-  for (std::size_t e = 0; e < edges.size(); ++e)
-    weights.push_back(uniform(rng, 0.05, 0.9 / max_degree));
+  for (std::size_t e = 0; e < edges.size(); ++e) weights.push_back(uniform(rng, 0.05, 0.9 / most));
   return Graph(n, edges, weights);
 }
 
