@@ -5,7 +5,10 @@
 // estimate far over it) are left out and listed on stderr.
 //
 // Own flags (before Google Benchmark's): --cases=quick|full|target, --baseline_nodes=N,
-// --planner_nodes=N. Benchmark names are decision/<case>/<planner|baseline|planner_t2>.
+// --planner_nodes=N, --threads_everywhere (time 2 threads on small cases too),
+// --parallel_min_work=N (PlannerOptions::parallel_min_work, to tune it), --repeat=N (plan the
+// selected cases N times each, untimed: for callgrind). Benchmark names are
+// decision/<case>/<planner|baseline|planner_t2>.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -30,6 +33,8 @@ struct Settings {
   std::uint64_t planner_nodes = 30'000'000;
   std::string filter = ".";
   bool threads_only_large = true;
+  std::size_t parallel_min_work = PlannerOptions{}.parallel_min_work;
+  int repeat = 0;
 };
 
 std::vector<DecisionCase> case_list(const std::string& which) {
@@ -160,10 +165,12 @@ void register_case(const Settings& cfg, const DecisionCase& c) {
   }
   if (!baseline_ok) std::fprintf(stderr, "no baseline for %s: over its node cap\n", name.c_str());
 
-  auto run = [p](benchmark::State& state, int threads, bool baseline) {
+  auto run = [p, min_work = cfg.parallel_min_work](benchmark::State& state, int threads,
+                                                   bool baseline) {
     PlannerOptions options;
     options.node_limit = UINT64_MAX;
     options.threads = threads;
+    options.parallel_min_work = min_work;
     const RollingHorizonPlanner planner(options);
     const BaselinePlanner reference;
     std::uint64_t nodes = 0;
@@ -195,6 +202,33 @@ void register_case(const Settings& cfg, const DecisionCase& c) {
                                       [run](benchmark::State& s) { run(s, 2, false); }));
 }
 
+// --repeat=N: plan each selected case N times on one thread and time nothing. Under
+// `valgrind --tool=callgrind` the instruction count per decision is then repeatable, where
+// wall-clock timings on a shared machine wander by tens of percent.
+int repeat_cases(const Settings& cfg) {
+  const std::regex filter(cfg.filter);
+  for (const DecisionCase& c : case_list(cfg.cases)) {
+    const std::string name = "decision/" + c.name();
+    if (!std::regex_search(name + "/planner/real_time", filter)) continue;
+    const Snapshot snapshot = make_snapshot(c);
+    PlannerOptions options;
+    options.node_limit = cfg.planner_nodes;
+    options.parallel_min_work = cfg.parallel_min_work;
+    const RollingHorizonPlanner planner(options);
+    std::uint64_t nodes = 0;
+    try {
+      for (int i = 0; i < cfg.repeat; ++i) nodes = planner.plan(snapshot, 1).nodes;
+    } catch (const PlannerLimitError&) {
+      std::printf("%s skipped: over %llu nodes\n", name.c_str(),
+                  static_cast<unsigned long long>(cfg.planner_nodes));
+      continue;
+    }
+    std::printf("%s nodes=%llu x%d\n", name.c_str(), static_cast<unsigned long long>(nodes),
+                cfg.repeat);
+  }
+  return 0;
+}
+
 }  // namespace
 }  // namespace jamsim::bench
 
@@ -213,6 +247,10 @@ int main(int argc, char** argv) {
       cfg.baseline_nodes = std::stoull(b);
     } else if (const char* n = value("--planner_nodes=")) {
       cfg.planner_nodes = std::stoull(n);
+    } else if (const char* r = value("--repeat=")) {
+      cfg.repeat = std::stoi(r);
+    } else if (const char* w = value("--parallel_min_work=")) {
+      cfg.parallel_min_work = std::stoull(w);
     } else if (const char* t = value("--threads_everywhere")) {
       (void)t;
       cfg.threads_only_large = false;
@@ -221,6 +259,7 @@ int main(int argc, char** argv) {
       rest.push_back(argv[i]);
     }
   }
+  if (cfg.repeat > 0) return jamsim::bench::repeat_cases(cfg);
   for (const jamsim::bench::DecisionCase& c : jamsim::bench::case_list(cfg.cases))
     jamsim::bench::register_case(cfg, c);
   if (jamsim::bench::failures > 0) {
