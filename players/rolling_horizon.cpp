@@ -267,6 +267,7 @@ struct Frame {
   std::vector<AttackState> attacks;
   std::vector<Mask> replies;  // every listed reply, ascending within an attack's range
   std::vector<std::uint32_t> reply_child;
+  std::vector<double> reply_value;  // the last stage's reply values, by reply
   ChildSet own;
   ChildSet other;
   std::vector<Candidate> candidates;
@@ -361,6 +362,9 @@ class Search {
                            bool key_energies, std::uint32_t first, std::uint32_t last, double lo_a,
                            double hi_a, bool other) const;
   Progress advance(const Node& nd, Frame& f, AttackState& a, double lo_a, double hi_a);
+  Result solve_last(const Node& nd, Frame& f, bool attacker_chooses,
+                    std::vector<std::uint32_t>::const_iterator next_attack, double lo, double hi);
+  Result choose_attack(Frame& f, bool attacker_chooses, const Node& nd) const;
   void search_child(const Node& nd, const Request& r);
   void search_batch(const Node& nd, std::vector<Request>& batch);
   void see(const Node& nd, Child& c, double* state);
@@ -426,6 +430,32 @@ void Search::list_replies(Frame& f, Mask down, double limit) const {
   } while (r != 0);
 }
 
+// z = sum over i < j of ||x_i - x_j||^2 in disagreement()'s order of operations, so the same
+// double. A function of its own so that the sum stays in a register: inside see() the compiler
+// kept it on the stack.
+double disagreement_of(const double* x, int n, Eigen::Index d) {
+  const auto rows = static_cast<std::size_t>(n);
+  double z = 0.0;
+  if (d == 1) {
+    for (std::size_t i = 0; i < rows; ++i) {
+      const double xi = x[i];
+      for (std::size_t j = i + 1; j < rows; ++j) {
+        const double diff = xi - x[j];
+        z += diff * diff;
+      }
+    }
+    return z;
+  }
+  for (std::size_t i = 0; i < rows; ++i)
+    for (std::size_t j = i + 1; j < rows; ++j)
+      for (Eigen::Index col = 0; col < d; ++col) {
+        const std::size_t base = static_cast<std::size_t>(col) * rows;
+        const double diff = x[base + i] - x[base + j];
+        z += diff * diff;
+      }
+  return z;
+}
+
 // X[t+1] = (I - L_a(E_t)) X[t], z and the stage payoff, in consensus_step's and disagreement's
 // own order of operations, so that every value is the same double the rules compute.
 void Search::see(const Node& nd, Child& c, double* next) {
@@ -445,15 +475,7 @@ void Search::see(const Node& nd, Child& c, double* next) {
       nc[v] -= a * diff;
     });
   }
-  double z = 0.0;
-  for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j)
-      for (Eigen::Index col = 0; col < t_.d; ++col) {
-        const std::size_t base = static_cast<std::size_t>(col) * rows;
-        const double diff =
-            next[base + static_cast<std::size_t>(i)] - next[base + static_cast<std::size_t>(j)];
-        z += diff * diff;
-      }
+  const double z = disagreement_of(next, n, t_.d);
   const double cg = t_.needs_group_index ? group_index(c.active) : 0.0;
   c.payoff = t_.spec.attacker_payoff(z, cg);
   c.seen = true;
@@ -673,6 +695,97 @@ Progress Search::advance(const Node& nd, Frame& f, AttackState& a, double lo_a, 
   return defender_choice(nd, f, f.own, mv, !nd.last, a.first, a.last, lo_a, hi_a, false);
 }
 
+// The game's last stage: every child is a leaf worth its stage payoff, a function of the active
+// set alone, so the node is valued in passes over its (attack, reply) pairs, without the child
+// requests of the general search, which cost most of a small tree's time here. The windows and
+// margins are the general search's: an attack is dropped once one reply holds it below
+// max(lo, below(alpha)), and an exact attack at or above above(hi) cuts the node.
+Result Search::solve_last(const Node& nd, Frame& f, bool attacker_chooses,
+                          std::vector<std::uint32_t>::const_iterator next_attack, double lo,
+                          double hi) {
+  const std::vector<AttackerMove>& all = t_.game.all_attacker_moves();
+  const double hi_a = hi < kInf ? above(hi) : kInf;
+  double alpha = -kInf;
+  // Values one attack: exact (tie rules applied), or at_most a bound below `floor`. Replies are
+  // valued largest mask first, as the general search tries them: the strongest recovery is the
+  // likeliest to prove an attack out.
+  auto evaluate = [&](AttackState& a, double floor) {
+    const AttackerMove& mv = *a.move;
+    f.replies.clear();
+    if (nd.defender_chooses)
+      list_replies(f, a.down, nd.limit_d);
+    else
+      f.replies.push_back(nd.known_recover);
+    f.reply_value.resize(f.replies.size());
+    for (std::size_t i = f.replies.size(); i-- > 0;) {
+      const Mask r = f.replies[i];
+      const std::uint32_t k = f.own.find_or_add(
+          t_.spec.link.active(mv.action.normal, mv.action.strong, r), 0.0, 0.0, false);
+      Child& c = f.own.children[k];
+      if (!c.seen) see(nd, c, f.own.state(k));
+      const double w = c.payoff + 0.0;  // the value of an empty game is 0
+      if (up(w) < floor) {
+        a.kind = Kind::at_most;
+        a.value = up(w);
+        return;
+      }
+      f.reply_value[i] = w;
+    }
+    f.candidates.clear();
+    for (std::size_t i = 0; i < f.replies.size(); ++i)
+      f.candidates.push_back({f.reply_value[i], popcount(f.replies[i]),
+                              t_.spec.cost_recover * popcount(f.replies[i])});
+    const std::size_t pick =
+        f.candidates.size() == 1 ? 0 : choose(f.candidates, /*maximise=*/false, nd.rich_d);
+    a.kind = Kind::exact;
+    a.value = f.candidates[pick].value;
+    a.reply = f.replies[pick];
+    alpha = std::max(alpha, a.value);
+  };
+  auto floor_now = [&] { return t_.prune && alpha > -kInf ? std::max(lo, below(alpha)) : lo; };
+  auto cuts = [&](const AttackState& a) { return a.kind == Kind::exact && a.value >= hi_a; };
+  auto cut = [&](const AttackState& a) {
+    Result r;
+    r.kind = Kind::at_least;
+    r.value = down(a.value);
+    return r;
+  };
+  if (!attacker_chooses) {
+    evaluate(f.attacks.front(), floor_now());
+    if (cuts(f.attacks.front())) return cut(f.attacks.front());
+  }
+  for (; next_attack != t_.by_cost.end(); ++next_attack) {
+    AttackState a;
+    a.move = &all[*next_attack];
+    a.index = *next_attack;
+    a.down = t_.down[*next_attack];
+    evaluate(a, floor_now());
+    f.attacks.push_back(a);
+    if (cuts(a)) return cut(a);
+  }
+  double top = -kInf;
+  for (const AttackState& a : f.attacks) top = std::max(top, a.value);
+  if (top < lo) {
+    Result r;
+    r.kind = Kind::at_most;
+    r.value = top;
+    return r;
+  }
+  // V is wanted exactly: attacks dropped against lo, or against a smaller alpha, may still tie
+  // with the best. Value them against alpha alone, until nothing moves.
+  lo = -kInf;
+  for (bool again = true; again;) {
+    again = false;
+    for (AttackState& a : f.attacks) {
+      if (a.kind != Kind::at_most || a.value < below(alpha)) continue;
+      evaluate(a, floor_now());
+      if (cuts(a)) return cut(a);
+      again = true;
+    }
+  }
+  return choose_attack(f, attacker_chooses, nd);
+}
+
 Result Search::solve(const double* x, int depth, double spent_a, double spent_d, Step t, Step end,
                      bool own, double lo, double hi) {
   if (t > end) return {};
@@ -702,15 +815,18 @@ Result Search::solve(const double* x, int depth, double spent_a, double spent_d,
       attacker_chooses = false;
     }
   }
+  const std::vector<AttackerMove>& all = game.all_attacker_moves();
+  auto next_attack = t_.by_cost.end();
+  auto push_attack = [&] {
+    AttackState s;
+    s.move = &all[*next_attack];
+    s.index = *next_attack;
+    s.down = t_.down[*next_attack];
+    f.attacks.push_back(s);
+    ++next_attack;
+  };
   if (attacker_chooses) {
-    const std::vector<AttackerMove>& all = game.all_attacker_moves();
-    for (auto it = t_.first_affordable(spent_a, t); it != t_.by_cost.end(); ++it) {
-      AttackState s;
-      s.move = &all[*it];
-      s.index = *it;
-      s.down = t_.down[*it];
-      f.attacks.push_back(s);
-    }
+    next_attack = t_.first_affordable(spent_a, t);
   } else {
     AttackState s;
     s.move = &f.fixed;
@@ -742,6 +858,8 @@ Result Search::solve(const double* x, int depth, double spent_a, double spent_d,
                    : (budget_d + kEnergyTolerance) / t_.spec.cost_recover;
   nd.last = t == end;
 
+  if (nd.last && !q_elsewhere) return solve_last(nd, f, attacker_chooses, next_attack, lo, hi);
+
   // The attacker's side: alpha is the best exact value so far; an attack known to be below
   // below(alpha) is out of the tied set, one known to reach hi_a cuts the node (V >= hi).
   const double hi_a = hi < kInf ? above(hi) : kInf;
@@ -772,13 +890,22 @@ Result Search::solve(const double* x, int depth, double spent_a, double spent_d,
     }
   };
 
-  const bool rounds = depth <= 2 && f.attacks.size() > 1;
+  const bool rounds = depth <= 2 && (attacker_chooses ? t_.by_cost.end() - next_attack : 1) > 1;
   if (!rounds) {
-    for (AttackState& a : f.attacks) {
+    // Attacks are listed as they are reached: most nodes are cut after a few of them, and
+    // listing every affordable attack up front was a sixth of a small tree's time.
+    if (!attacker_chooses) {
+      drive(f.attacks.front());
+      if (f.attacks.front().kind == Kind::at_least) return cut(f.attacks.front());
+    }
+    while (next_attack != t_.by_cost.end()) {
+      push_attack();
+      AttackState& a = f.attacks.back();
       drive(a);
       if (a.kind == Kind::at_least) return cut(a);
     }
   } else {
+    while (next_attack != t_.by_cost.end()) push_attack();
     // The first attack alone sets alpha; then every open attack asks for one child per round.
     drive(f.attacks.front());
     if (f.attacks.front().kind == Kind::at_least) return cut(f.attacks.front());
@@ -836,9 +963,13 @@ Result Search::solve(const double* x, int depth, double spent_a, double spent_d,
       again = true;
     }
   }
+  return choose_attack(f, attacker_chooses, nd);
+}
+
+// The tie rules over the exact attacks, in ascending (mask(S), mask(N)) order.
+Result Search::choose_attack(Frame& f, bool attacker_chooses, const Node& nd) const {
   f.candidates.clear();
   f.picks.clear();
-  // The tie rules over the exact attacks, in ascending (mask(S), mask(N)) order.
   for (std::uint32_t i = 0; i < f.attacks.size(); ++i)
     if (f.attacks[i].kind == Kind::exact) f.picks.push_back(i);
   std::sort(f.picks.begin(), f.picks.end(), [&](std::uint32_t a, std::uint32_t b) {
@@ -847,7 +978,7 @@ Result Search::solve(const double* x, int depth, double spent_a, double spent_d,
   for (const std::uint32_t i : f.picks)
     f.candidates.push_back({f.attacks[i].value, f.attacks[i].move->count, f.attacks[i].move->cost});
   const std::size_t pick = attacker_chooses ? choose(f.candidates, /*maximise=*/true,
-                                                     game.rich(Role::attacker, t, spent_a))
+                                                     t_.game.rich(Role::attacker, nd.t, nd.spent_a))
                                             : 0;
   const AttackState& chosen = f.attacks[f.picks[pick]];
   Result r;
