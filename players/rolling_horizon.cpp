@@ -892,8 +892,7 @@ Result Search::solve(const double* x, int depth, double spent_a, double spent_d,
 
   const bool rounds = depth <= 2 && (attacker_chooses ? t_.by_cost.end() - next_attack : 1) > 1;
   if (!rounds) {
-    // Attacks are listed as they are reached: most nodes are cut after a few of them, and
-    // listing every affordable attack up front was a sixth of a small tree's time.
+    // Attacks are listed as they are reached: most nodes are cut after a few of them.
     if (!attacker_chooses) {
       drive(f.attacks.front());
       if (f.attacks.front().kind == Kind::at_least) return cut(f.attacks.front());

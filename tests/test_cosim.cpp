@@ -290,9 +290,12 @@ TEST_F(Cosim, AttackerDefenderAndSwarmOnOneTcpEndpointGiveTheInProcessTrace) {
 TEST_F(Cosim, AMuteConnectionDoesNotHoldUpTheJoin) {
   TempDir dir;
   const std::string ep = dir.unix_endpoint("a.sock");
-  PeerProcess mute = test_peer(ep, "attacker", "no-hello");
-  std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  PeerProcess peer = test_peer(ep, "attacker", "script", {"--script", kAttackerScript});
+  // The real peer connects only once the mute one has: a fixed pause lost that race on a loaded
+  // machine, and the mute peer then found no listener and outlived the test's wait.
+  const std::string ready = (dir.path() / "mute.ready").string();
+  PeerProcess mute = test_peer(ep, "attacker", "no-hello", {"--ready", ready});
+  PeerProcess peer =
+      test_peer(ep, "attacker", "script", {"--script", kAttackerScript, "--after", ready});
   const Outcome run =
       run_text(kTop + network() + external("attacker", ep, "", 2, 3) + kScriptedDefender);
   ASSERT_EQ(run.error, "");

@@ -20,12 +20,15 @@ then the BEHAVIOUR starts:
   overflow      swarm: answer with a number that overflows a double (1e400)
   no-hello      connect and never say hello
 
---protocol sets the version in the hello (default 1). Exits 0 after jamsim's bye, 3 after its
+--protocol sets the version in the hello (default 1). --ready PATH creates PATH once connected;
+--after PATH waits (up to 10 s) for PATH to exist before connecting, so that a test can order two
+peers' connections without guessing at start-up times. Exits 0 after jamsim's bye, 3 after its
 error, 4 when jamsim closes the stream without either.
 """
 
 import argparse
 import json
+import os
 import socket
 import sys
 import time
@@ -112,10 +115,18 @@ def main():
     ap.add_argument("--count", type=int, default=0)
     ap.add_argument("--delay", type=float, default=1.0)
     ap.add_argument("--protocol", type=int, default=1)
+    ap.add_argument("--ready")
+    ap.add_argument("--after")
     args = ap.parse_args()
     script = json.loads(args.script)
 
+    if args.after:
+        until = time.monotonic() + 10.0
+        while not os.path.exists(args.after) and time.monotonic() < until:
+            time.sleep(0.01)
     sock = connect(args.endpoint)
+    if args.ready:
+        open(args.ready, "w").close()
     io = Lines(sock)
     if args.behaviour == "no-hello":
         # Holds a connection open without a word until jamsim closes it.
