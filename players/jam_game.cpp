@@ -37,38 +37,26 @@ int fits(double budget, double unit) {
 
 }  // namespace
 
-JamGame::JamGame(const Snapshot& s)
-    : spec_(s.spec),
-      who_(s.who),
-      k_(s.k),
-      known_(s.opponent_commitments),
-      attacker_now_(s.attacker_now) {
-  const GameSpec& g = *spec_;
-  end_ = k_ + g.player(who_).horizon - 1;
-  const PlayerSpec& q = g.player(opponent(who_));
-  d_q_ = q.schedule.first_at_or_after(k_);
-  f_q_ = d_q_ ? std::min(*d_q_ + q.horizon - 1, end_) : end_;
-  // No attacker move in the window can cost more than the budget at its last step.
-  const double spent_a = s.spent[static_cast<std::size_t>(index(Role::attacker))];
-  build_attacker_moves(g.player(Role::attacker).energy.supply(end_) - spent_a);
-  const int m = g.graph.edge_count();
-  if (m <= 20) {
-    group_index_.assign(std::size_t{1} << m, 0.0);
-    group_known_.assign(std::size_t{1} << m, 0);
-  }
+std::vector<int> attacker_move_key(const GameSpec& g, double budget) {
+  const int units = g.mode == AttackMode::node ? g.graph.agents() : g.graph.edge_count();
+  std::vector<int> key;
+  const int strong = std::min(units, fits(budget, g.cost_strong));
+  for (int s = 0; s <= strong; ++s)
+    key.push_back(std::min(units - s, fits(budget - g.cost_strong * s, g.cost_normal)));
+  return key;
 }
 
-void JamGame::build_attacker_moves(double budget) {
-  const GameSpec& g = *spec_;
+std::shared_ptr<const AttackerMoveList> build_attacker_moves(const GameSpec& g,
+                                                             const std::vector<int>& key) {
+  auto out = std::make_shared<AttackerMoveList>();
   const bool node_mode = g.mode == AttackMode::node;
   const int units = node_mode ? g.graph.agents() : g.graph.edge_count();
   const Mask universe = low_bits(units);
   std::vector<Mask> strong_sets;
   std::vector<Mask> normal_sets;
-  bounded_subsets(universe, std::min(units, fits(budget, g.cost_strong)), strong_sets);
+  bounded_subsets(universe, static_cast<int>(key.size()) - 1, strong_sets);
   for (const Mask s : strong_sets) {
-    const double left = budget - g.cost_strong * popcount(s);
-    bounded_subsets(universe & ~s, std::min(units, fits(left, g.cost_normal)), normal_sets);
+    bounded_subsets(universe & ~s, key[static_cast<std::size_t>(popcount(s))], normal_sets);
     for (const Mask n : normal_sets) {
       AttackerMove mv;
       if (node_mode) {
@@ -79,9 +67,34 @@ void JamGame::build_attacker_moves(double budget) {
       }
       mv.count = popcount(n) + popcount(s);
       mv.cost = g.attacker_cost(mv.action);
-      all_attacker_moves_.push_back(mv);
+      out->push_back(mv);
     }
   }
+  return out;
+}
+
+double JamGame::attacker_budget(const Snapshot& s) {
+  const GameSpec& g = *s.spec;
+  const Step end = s.k + g.player(s.who).horizon - 1;
+  const double spent_a = s.spent[static_cast<std::size_t>(index(Role::attacker))];
+  return g.player(Role::attacker).energy.supply(end) - spent_a;
+}
+
+JamGame::JamGame(const Snapshot& s)
+    : JamGame(s, build_attacker_moves(*s.spec, attacker_move_key(*s.spec, attacker_budget(s)))) {}
+
+JamGame::JamGame(const Snapshot& s, std::shared_ptr<const AttackerMoveList> moves)
+    : spec_(s.spec),
+      who_(s.who),
+      k_(s.k),
+      known_(s.opponent_commitments),
+      attacker_now_(s.attacker_now),
+      all_attacker_moves_(std::move(moves)) {
+  const GameSpec& g = *spec_;
+  end_ = k_ + g.player(who_).horizon - 1;
+  const PlayerSpec& q = g.player(opponent(who_));
+  d_q_ = q.schedule.first_at_or_after(k_);
+  f_q_ = d_q_ ? std::min(*d_q_ + q.horizon - 1, end_) : end_;
 }
 
 std::optional<Action> JamGame::known_move(Role who, Step t) const {
@@ -97,7 +110,7 @@ std::optional<Action> JamGame::known_move(Role who, Step t) const {
 void JamGame::attacker_moves(Step t, double spent, std::vector<AttackerMove>& out) const {
   out.clear();
   const EnergyParams& e = spec_->player(Role::attacker).energy;
-  for (const AttackerMove& mv : all_attacker_moves_)
+  for (const AttackerMove& mv : *all_attacker_moves_)
     if (e.affordable(spent, t, mv.cost)) out.push_back(mv);
 }
 
@@ -127,6 +140,12 @@ StageOutcome JamGame::stage(const State& x, const Action& attack, Mask recover, 
   out.active = g.link.active(attack.normal, attack.strong, recover);
   consensus_step(g.graph, out.active, x, next);
   out.z = disagreement(next);
+  // The table is allocated on the first stage, not with the game: a planner that asks for a
+  // stage or two per decision should not clear 2^m entries every decision.
+  if (group_index_.empty() && g.graph.edge_count() <= 20) {
+    group_index_.assign(std::size_t{1} << g.graph.edge_count(), 0.0);
+    group_known_.assign(std::size_t{1} << g.graph.edge_count(), 0);
+  }
   if (!group_index_.empty()) {
     const auto i = static_cast<std::size_t>(out.active);
     if (group_known_[i] == 0) {

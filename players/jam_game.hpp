@@ -4,6 +4,7 @@
 // use it and nothing else of the model, so every planner plays exactly the same game.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -17,6 +18,16 @@ struct AttackerMove {
   double cost;
 };
 
+// Every attacker move within a budget, ascending by (mask(S), mask(N)) (node masks in node mode).
+using AttackerMoveList = std::vector<AttackerMove>;
+
+// What decides that list for a budget: for each number of strong jams that fits, how many normal
+// jams fit beside it. Budgets with equal keys have equal lists, so a list can be reused across
+// decisions whose budgets differ (players/rolling_horizon.cpp keeps a few).
+std::vector<int> attacker_move_key(const GameSpec& spec, double budget);
+std::shared_ptr<const AttackerMoveList> build_attacker_moves(const GameSpec& spec,
+                                                             const std::vector<int>& key);
+
 struct StageOutcome {
   Mask active;
   double z;
@@ -27,6 +38,11 @@ struct StageOutcome {
 class JamGame {
  public:
   explicit JamGame(const Snapshot& snapshot);
+  // With the move list already built: `moves` must be the list of attacker_move_key(spec,
+  // attacker_budget(snapshot)).
+  JamGame(const Snapshot& snapshot, std::shared_ptr<const AttackerMoveList> moves);
+  // No attacker move in the window can cost more than the budget at its last step.
+  static double attacker_budget(const Snapshot& snapshot);
 
   const GameSpec& spec() const { return *spec_; }
   Role deciding() const { return who_; }
@@ -49,7 +65,7 @@ class JamGame {
   void attacker_moves(Step t, double spent, std::vector<AttackerMove>& out) const;
   // Every attacker move within the window's largest budget, in the same order: attacker_moves()
   // is the affordable part of it.
-  const std::vector<AttackerMove>& all_attacker_moves() const { return all_attacker_moves_; }
+  const std::vector<AttackerMove>& all_attacker_moves() const { return *all_attacker_moves_; }
   // Free defender moves: every affordable subset of the edges a boost would bring up, ascending.
   void defender_moves(Step t, double spent, const Action& attack, std::vector<Mask>& out) const;
 
@@ -66,8 +82,6 @@ class JamGame {
   }
 
  private:
-  void build_attacker_moves(double budget);
-
   // Shared, so a game outlives the snapshot it was built from.
   std::shared_ptr<const GameSpec> spec_;
   Role who_;
@@ -77,8 +91,8 @@ class JamGame {
   Step f_q_;
   std::vector<std::pair<Step, Action>> known_;  // opponent's known moves, by step
   std::optional<Action> attacker_now_;
-  std::vector<AttackerMove> all_attacker_moves_;  // every move within the window's largest budget
-  mutable std::vector<double> group_index_;       // c of each active mask, filled lazily (m <= 20)
+  std::shared_ptr<const AttackerMoveList> all_attacker_moves_;  // within the window's budget
+  mutable std::vector<double> group_index_;  // c of each active mask, filled lazily (m <= 20)
   mutable std::vector<char> group_known_;
 };
 

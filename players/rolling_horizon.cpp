@@ -29,6 +29,52 @@ class PlannerThreads {
   int helpers;
 };
 
+// What the search needs of one attacker move list: the list, what a boost brings up for each
+// move, and the search order.
+struct MoveTable {
+  std::shared_ptr<const AttackerMoveList> moves;
+  std::vector<Mask> down;              // per move: what a boost brings up
+  std::vector<std::uint32_t> by_cost;  // move indices, dearest first, larger masks first
+};
+
+// The move tables of one planner's recent decisions, by the key of their budget. The lists are
+// pure functions of (scenario, key), so reusing one cannot change a plan.
+class MoveTables {
+ public:
+  std::shared_ptr<const MoveTable> get(const std::shared_ptr<const GameSpec>& spec, double budget) {
+    std::vector<int> key = attacker_move_key(*spec, budget);
+    const std::lock_guard<std::mutex> hold(lock_);
+    if (spec != spec_) {
+      entries_.clear();
+      spec_ = spec;
+    }
+    for (const auto& [k, table] : entries_)
+      if (k == key) return table;
+    auto table = std::make_shared<MoveTable>();
+    table->moves = build_attacker_moves(*spec, key);
+    const AttackerMoveList& all = *table->moves;
+    for (const AttackerMove& mv : all)
+      table->down.push_back(spec->link.recoverable_mask(mv.action.normal, mv.action.strong));
+    // Strongest first (dearest, then largest masks): a good attack found early prunes the rest.
+    table->by_cost.resize(all.size());
+    for (std::size_t i = 0; i < all.size(); ++i)
+      table->by_cost[i] = static_cast<std::uint32_t>(all.size() - 1 - i);
+    std::stable_sort(table->by_cost.begin(), table->by_cost.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return all[a].cost > all[b].cost; });
+    // A run meets few keys (the budget cycles with the attacker's spending); a bound keeps an
+    // unusual one from growing without limit.
+    if (entries_.size() >= kMaxEntries) entries_.erase(entries_.begin());
+    entries_.emplace_back(std::move(key), table);
+    return table;
+  }
+
+ private:
+  static constexpr std::size_t kMaxEntries = 16;
+  std::mutex lock_;
+  std::shared_ptr<const GameSpec> spec_;  // held, so that its address cannot be reused
+  std::vector<std::pair<std::vector<int>, std::shared_ptr<const MoveTable>>> entries_;
+};
+
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -69,22 +115,14 @@ std::uint64_t bits(double v) {
 
 // The rules of one decision in the flat form the hot loop wants, copied once per plan().
 struct Tables {
-  Tables(const JamGame& g, Eigen::Index dims) : game(g), spec(g.spec()), d(dims) {
+  Tables(const JamGame& g, const MoveTable& moves, Eigen::Index dims)
+      : game(g), spec(g.spec()), d(dims), down(moves.down), by_cost(moves.by_cost) {
     n = spec.graph.agents();
     for (const Edge& e : spec.graph.edges()) {
       edge_u.push_back(e.u);
       edge_v.push_back(e.v);
     }
     weight = spec.graph.weights();
-    const std::vector<AttackerMove>& all = g.all_attacker_moves();
-    for (const AttackerMove& mv : all)
-      down.push_back(spec.link.recoverable_mask(mv.action.normal, mv.action.strong));
-    // Strongest first (dearest, then largest masks): a good attack found early prunes the rest.
-    by_cost.resize(all.size());
-    for (std::size_t i = 0; i < all.size(); ++i)
-      by_cost[i] = static_cast<std::uint32_t>(all.size() - 1 - i);
-    std::stable_sort(by_cost.begin(), by_cost.end(),
-                     [&](std::uint32_t a, std::uint32_t b) { return all[a].cost > all[b].cost; });
     // c only enters the payoff through b c; with b = 0 (and a not -0.0) it cannot change a bit.
     needs_group_index = spec.b != 0.0 || std::signbit(spec.a);
     prune = spec.a >= 0.0 && spec.b >= 0.0 && std::isfinite(spec.a) && std::isfinite(spec.b);
@@ -96,8 +134,8 @@ struct Tables {
   std::vector<int> edge_u;
   std::vector<int> edge_v;
   std::vector<double> weight;
-  std::vector<Mask> down;  // per move of game.all_attacker_moves(): what a boost brings up
-  std::vector<std::uint32_t> by_cost;  // move indices, dearest first, larger masks first
+  const std::vector<Mask>& down;  // per move of game.all_attacker_moves(): what a boost brings up
+  const std::vector<std::uint32_t>& by_cost;  // move indices, dearest first, larger masks first
   bool needs_group_index = true;
   bool prune = true;  // values are never negative, so the margins above hold
 
@@ -114,8 +152,9 @@ struct Tables {
 
 // State shared by every worker of one plan(): the node count and the limit, the thread pool.
 struct Shared {
-  Shared(const JamGame& g, Eigen::Index dims, const PlannerOptions& options, PlannerThreads* w)
-      : tables(g, dims),
+  Shared(const JamGame& g, const MoveTable& moves, Eigen::Index dims, const PlannerOptions& options,
+         PlannerThreads* w)
+      : tables(g, moves, dims),
         limit(options.node_limit),
         parallel_min_work(options.parallel_min_work),
         workers(w) {}
@@ -990,13 +1029,16 @@ Result Search::choose_attack(Frame& f, bool attacker_chooses, const Node& nd) co
 
 }  // namespace
 
-RollingHorizonPlanner::RollingHorizonPlanner(PlannerOptions options) : options_(options) {
+RollingHorizonPlanner::RollingHorizonPlanner(PlannerOptions options)
+    : options_(options), moves_(std::make_shared<MoveTables>()) {
   if (options_.threads > 1) threads_ = std::make_shared<PlannerThreads>(options_.threads);
 }
 
 Plan RollingHorizonPlanner::plan(const Snapshot& snapshot, int steps) const {
-  const JamGame game(snapshot);
-  Shared shared(game, snapshot.x.cols(), options_, threads_.get());
+  const std::shared_ptr<const MoveTable> moves =
+      moves_->get(snapshot.spec, JamGame::attacker_budget(snapshot));
+  const JamGame game(snapshot, moves->moves);
+  Shared shared(game, *moves, snapshot.x.cols(), options_, threads_.get());
   // One frame per stage of the window, twice over for the continuation games, plus the leaves.
   const int max_depth = 2 * static_cast<int>(game.window_end() - game.root() + 2) + 2;
   Search search(shared, max_depth);

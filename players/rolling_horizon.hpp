@@ -25,6 +25,7 @@ struct NodeResult {
 };
 
 class PlannerThreads;
+class MoveTables;
 
 class RollingHorizonPlanner {
  public:
@@ -37,6 +38,10 @@ class RollingHorizonPlanner {
  private:
   PlannerOptions options_;
   std::shared_ptr<PlannerThreads> threads_;  // null with one thread
+  // Attacker move lists and their search orders from earlier decisions, reused while the
+  // scenario and the budget's key stay the same (building them was over half of a 15-edge
+  // decision).
+  std::shared_ptr<MoveTables> moves_;
 };
 
 class RollingHorizonStrategy final : public Strategy {

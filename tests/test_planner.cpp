@@ -144,6 +144,55 @@ TEST(JamGameRules, AttackerMovesAscendByStrongThenNormalMask) {
       std::all_of(moves.begin(), moves.end(), [](const AttackerMove& m) { return m.cost <= 2.0; }));
 }
 
+TEST(JamGameRules, TheBudgetKeyDecidesTheMoveList) {
+  GameSetup g;
+  const auto spec = make_game(g, Graph(4, {{0, 1}, {1, 2}, {2, 3}, {0, 3}}, {0.2, 0.2, 0.2, 0.2}));
+  // Normal 1, strong 2: budgets 3 and 3.5 afford the same (|S|, |N|) pairs, 4 affords more.
+  EXPECT_EQ(attacker_move_key(*spec, 3.0), (std::vector<int>{3, 1}));
+  EXPECT_EQ(attacker_move_key(*spec, 3.5), attacker_move_key(*spec, 3.0));
+  EXPECT_EQ(attacker_move_key(*spec, 4.0), (std::vector<int>{4, 2, 0}));
+  EXPECT_TRUE(attacker_move_key(*spec, -1.0).empty());
+  for (const double budget : {0.0, 1.0, 2.5, 3.0, 4.0, 9.0}) {
+    Snapshot s = make_snapshot(spec, Role::attacker, 0, {1, 2, 4, 8});
+    s.spent[0] = 1.0 - budget;  // supply at k = 0 is kappa = 1
+    const JamGame game(s);
+    const auto list = build_attacker_moves(*spec, attacker_move_key(*spec, budget));
+    ASSERT_EQ(list->size(), game.all_attacker_moves().size()) << "budget " << budget;
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      EXPECT_EQ((*list)[i].action, game.all_attacker_moves()[i].action);
+      EXPECT_LE((*list)[i].cost, budget + 1e-9);
+    }
+  }
+}
+
+TEST(PlannerReuse, APlannerReusedAcrossBudgetsAndScenariosPlansAsFreshOnes) {
+  // One planner keeps the move tables of earlier decisions; interleave scenarios and budgets
+  // that come back, and compare every plan with a fresh planner's. The two node-mode scenarios
+  // have equal budget keys but jam different edges, so a table kept across scenarios shows.
+  GameSetup g;
+  g.attacker = {2, 1, 3, 1};
+  g.defender = {1, 1, 2, 1};
+  const auto edges = make_game(g, Graph(4, {{0, 1}, {1, 2}, {2, 3}, {0, 3}}, {0.2, 0.2, 0.2, 0.2}));
+  g.mode = AttackMode::node;
+  const auto nodes_a = make_game(g, Graph(4, {{0, 1}, {1, 2}, {2, 3}}, {0.3, 0.3, 0.3}));
+  const auto nodes_b = make_game(g, Graph(4, {{0, 2}, {1, 2}, {1, 3}}, {0.3, 0.3, 0.3}));
+  const RollingHorizonPlanner reused;
+  int compared = 0;
+  for (int round = 0; round < 2; ++round)
+    for (const auto& spec : {edges, nodes_a, nodes_b, edges})
+      for (const double spent : {3.0, 0.0, 1.5, 0.5}) {
+        const Snapshot s = make_snapshot(spec, Role::attacker, 2, {1, 2, 4, 8}, spent, 1.0);
+        const Plan got = reused.plan(s, 1);
+        const Plan fresh = RollingHorizonPlanner().plan(s, 1);
+        EXPECT_EQ(got.actions, fresh.actions) << "spent " << spent;
+        EXPECT_EQ(got.expected_opponent, fresh.expected_opponent);
+        EXPECT_EQ(got.value, fresh.value);
+        EXPECT_EQ(got.nodes, fresh.nodes);
+        ++compared;
+      }
+  EXPECT_EQ(compared, 32);
+}
+
 TEST(JamGameRules, NodeModeMovesAreNodePairsWithTheirEdges) {
   GameSetup g;
   g.mode = AttackMode::node;
