@@ -28,6 +28,12 @@ void Kernel::deliver(const Event& event) {
     processes_[static_cast<std::size_t>(who)]->handle(event, *this);
 }
 
+void Kernel::fail(std::string what) {
+  failure_ = std::move(what);
+  running_ = false;
+  for (Process* p : processes_) p->finish(*this);
+}
+
 void Kernel::run() {
   for (Process* p : processes_) p->start(*this);
   running_ = true;
@@ -41,9 +47,11 @@ void Kernel::run() {
   } catch (const std::exception& error) {
     // The processes still finish (the recorder closes the trace with the failure and the
     // summary so far) before the error goes on to the caller.
-    failure_ = error.what();
-    running_ = false;
-    for (Process* p : processes_) p->finish(*this);
+    fail(error.what());
+    throw;
+  } catch (...) {
+    // Not a std::exception (a library's own type, say): the trace is closed all the same.
+    fail("unknown error (not a std::exception)");
     throw;
   }
   running_ = false;

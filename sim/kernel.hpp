@@ -96,6 +96,8 @@ class Kernel {
   const std::string& failure() const { return failure_; }
 
  private:
+  // Records the failure and lets every process finish before the exception goes on.
+  void fail(std::string what);
   struct Later {
     bool operator()(const Event& a, const Event& b) const { return b.key < a.key; }
   };

@@ -81,6 +81,9 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "jamsim: internal error: " << e.what() << "\n";
     return jamsim::kExitInternal;
+  } catch (...) {
+    std::cerr << "jamsim: internal error: an exception that is not a std::exception\n";
+    return jamsim::kExitInternal;
   }
   return jamsim::kExitBadInput;
 }

@@ -400,6 +400,27 @@ TEST(Kernel, ThrowingHandlerFinishesEveryProcessAndPropagates) {
                                Seen{"b", 2, Phase::settle, 2}));
 }
 
+TEST(Kernel, AnExceptionOfAnyTypeStillFinishesEveryProcess) {
+  std::vector<Seen> log;
+  Kernel kernel(4);
+  Probe a("a", &log), b("b", &log);
+  a.id = kernel.add(a);
+  b.id = kernel.add(b);
+  a.on_start = [&](Kernel& k) { k.send(a.id, b.id, 1, Phase::settle, tag(1)); };
+  b.on_event = [](const Event&, Kernel&) { throw 42; };
+  try {
+    kernel.run();
+    FAIL() << "run() returned normally";
+  } catch (int thrown) {
+    EXPECT_EQ(thrown, 42);
+  }
+  EXPECT_EQ(kernel.failure(), "unknown error (not a std::exception)");
+  for (const Probe* p : {&a, &b}) {
+    EXPECT_EQ(p->finishes, 1) << p->name();
+    EXPECT_EQ(p->failure_seen, kernel.failure()) << p->name();
+  }
+}
+
 TEST(Kernel, NormalRunFinishesEveryProcessOnceWithNoFailure) {
   std::vector<Seen> log;
   Kernel kernel(2);
