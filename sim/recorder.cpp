@@ -134,6 +134,7 @@ void Recorder::write_header() {
   j["edges"] = Json::array();
   for (const Edge& e : g.graph.edges()) j["edges"].push_back({e.u, e.v});
   j["dim"] = scenario_.x0.cols();
+  j["x0"] = state_json(scenario_.x0);  // X[0]: step records carry X[k+1] only
   j["mode"] = g.mode == AttackMode::node ? "node" : "edge";
   j["link"] = g.link.kind() == LinkModel::Kind::sinr ? "sinr" : "binary";
   for (const Role r : {Role::attacker, Role::defender}) {

@@ -437,6 +437,7 @@ TEST(PlayerProcess, HeaderEvent) {
   EXPECT_EQ(h["agents"], 3);
   EXPECT_EQ(h["edges"], Json::parse("[[0, 1], [1, 2]]"));
   EXPECT_EQ(h["dim"], 1);
+  EXPECT_EQ(h["x0"], Json::parse("[1.0, 2.0, 4.0]"));
   EXPECT_EQ(h["mode"], "edge");
   EXPECT_EQ(h["link"], "binary");
   EXPECT_EQ(h["attacker"]["strategy"], "scripted");

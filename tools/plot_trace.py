@@ -157,18 +157,25 @@ def plot_states(plt, trace):
     first = steps[0]["x"][0]
     dims = len(first) if isinstance(first, list) else 1
     fig, axes = plt.subplots(dims, 1, figsize=(8, 3.2 * dims), squeeze=False, sharex=True)
+    # Step records carry X[k+1]; the header's x0 adds X[0] (older traces lack it, and a trace
+    # cut to later steps does not start there).
+    states = [s["x"] for s in steps]
     times = [s["k"] + 1 for s in steps]
+    x0 = trace["header"].get("x0")
+    if x0 is not None and steps[0]["k"] == 0:
+        states.insert(0, x0)
+        times.insert(0, 0)
     n = len(steps[0]["x"])
     for d in range(dims):
         ax = axes[d][0]
         shade_disconnected(ax, steps)
         for i in range(n):
-            values = [s["x"][i][d] if dims > 1 else s["x"][i] for s in steps]
+            values = [x[i][d] if dims > 1 else x[i] for x in states]
             ax.plot(times, values, lw=1.4, label=f"agent {i}")
         ax.set_ylabel("state" if dims == 1 else f"state, coordinate {d}")
         ax.grid(alpha=0.3)
     axes[0][0].set_title(title_of(trace, "agent states (shaded: graph disconnected)"))
-    axes[-1][0].set_xlabel("time k (X[k] after step k - 1)")
+    axes[-1][0].set_xlabel("time k (state X[k])")
     axes[0][0].legend(loc="best", fontsize="small", ncol=min(n, 4))
     fig.tight_layout()
     return fig
