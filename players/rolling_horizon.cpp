@@ -457,14 +457,25 @@ double Search::group_index(Mask active) {
 
 // The defender's free moves, exactly as JamGame::defender_moves lists them: the subsets of
 // `down` it can afford, ascending; the empty move when it can afford nothing.
+// Every submask of `down` is visited only when the budget allows them all or when it is the
+// general case: a defender that can afford one recovery against a jam of k edges would otherwise
+// walk 2^k submasks to keep k + 1 of them (a third of a 10-agent run's time).
 void Search::list_replies(Frame& f, Mask down, double limit) const {
-  if (limit < 0.0) {
+  if (limit < 1.0) {  // nothing affordable, or nothing but the empty move
     f.replies.push_back(0);
     return;
   }
+  const int fit = limit >= 64.0 ? 64 : static_cast<int>(limit);  // popcount(r) <= limit
+  if (fit == 1) {
+    // The single edges, ascending after the empty move: the same order as the submasks.
+    f.replies.push_back(0);
+    for_each_bit(down, [&](int e) { f.replies.push_back(bit(e)); });
+    return;
+  }
+  const bool all = popcount(down) <= fit;
   Mask r = 0;
   do {
-    if (popcount(r) <= limit) f.replies.push_back(r);
+    if (all || popcount(r) <= fit) f.replies.push_back(r);
     r = (r - down) & down;  // next submask, ascending
   } while (r != 0);
 }
