@@ -1,12 +1,14 @@
 // Run benchmarks: whole simulations of the shipped scenarios and of the ten-agent swarm
 // (bench/swarm-10.yaml), trace serialised as `jamsim run` writes it (into a sink that only
 // counts bytes, so the disk is not timed). Reports steps per second; the swarm also runs with two
-// planner threads. Names are run/<scenario>/steps=<n>[/threads=2].
+// planner threads. Names are run/<scenario>/steps=<n>[/threads=2], and capacity/threads=<1|2> for
+// a check of how much of the machine's second core was there.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "sim/simulation.hpp"
@@ -47,6 +49,31 @@ void register_run(const fs::path& file, Step steps, int threads) {
       ->UseRealTime();
 }
 
+// The same fixed arithmetic split over 1 or 2 threads that share nothing. On a shared virtual
+// machine the second core is not always there; this says how much of it was while the
+// benchmarks ran, so that the planner's 1 -> 2 thread figures can be read against it.
+void register_capacity(int threads) {
+  benchmark::RegisterBenchmark(("capacity/threads=" + std::to_string(threads)).c_str(),
+                               [threads](benchmark::State& state) {
+                                 constexpr long kTerms = 40'000'000;
+                                 for (auto _ : state) {
+                                   std::vector<double> sums(static_cast<std::size_t>(threads));
+                                   std::vector<std::thread> crew;
+                                   for (int t = 0; t < threads; ++t)
+                                     crew.emplace_back([&sums, t, threads] {
+                                       double x = 0.0;
+                                       for (long i = t; i < kTerms; i += threads)
+                                         x += 1.0 / (static_cast<double>(i) + 1.0);
+                                       sums[static_cast<std::size_t>(t)] = x;
+                                     });
+                                   for (std::thread& c : crew) c.join();
+                                   benchmark::DoNotOptimize(sums.data());
+                                 }
+                               })
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+}
+
 }  // namespace
 }  // namespace jamsim::bench
 
@@ -66,6 +93,8 @@ int main(int argc, char** argv) {
   const fs::path swarm = root / "bench" / "swarm-10.yaml";
   jamsim::bench::register_run(swarm, 100, 1);
   jamsim::bench::register_run(swarm, 100, 2);
+  jamsim::bench::register_capacity(1);
+  jamsim::bench::register_capacity(2);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
   benchmark::RunSpecifiedBenchmarks();
