@@ -13,6 +13,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include "players/equilibrium_path.hpp"
@@ -403,6 +404,9 @@ class Search {
   Progress advance(const Node& nd, Frame& f, AttackState& a, double lo_a, double hi_a);
   Result solve_last(const Node& nd, Frame& f, bool attacker_chooses,
                     std::vector<std::uint32_t>::const_iterator next_attack, double lo, double hi);
+  template <class Revalue>
+  Result conclude(Frame& f, const Node& nd, bool attacker_chooses, double& lo, const double& alpha,
+                  Revalue&& revalue);
   Result choose_attack(Frame& f, bool attacker_chooses, const Node& nd) const;
   void search_child(const Node& nd, const Request& r);
   void search_batch(const Node& nd, std::vector<Request>& batch);
@@ -813,27 +817,11 @@ Result Search::solve_last(const Node& nd, Frame& f, bool attacker_chooses,
     f.attacks.push_back(a);
     if (cuts(a)) return cut(a);
   }
-  double top = -kInf;
-  for (const AttackState& a : f.attacks) top = std::max(top, a.value);
-  if (top < lo) {
-    Result r;
-    r.kind = Kind::at_most;
-    r.value = top;
-    return r;
-  }
-  // V is wanted exactly: attacks dropped against lo, or against a smaller alpha, may still tie
-  // with the best. Value them against alpha alone, until nothing moves.
-  lo = -kInf;
-  for (bool again = true; again;) {
-    again = false;
-    for (AttackState& a : f.attacks) {
-      if (a.kind != Kind::at_most || a.value < below(alpha)) continue;
-      evaluate(a, floor_now());
-      if (cuts(a)) return cut(a);
-      again = true;
-    }
-  }
-  return choose_attack(f, attacker_chooses, nd);
+  return conclude(f, nd, attacker_chooses, lo, alpha, [&](AttackState& a) -> std::optional<Result> {
+    evaluate(a, floor_now());
+    if (cuts(a)) return cut(a);
+    return std::nullopt;
+  });
 }
 
 Result Search::solve(const double* x, int depth, double spent_a, double spent_d, Step t, Step end,
@@ -990,6 +978,22 @@ Result Search::solve(const double* x, int depth, double spent_a, double spent_d,
     }
   }
 
+  return conclude(f, nd, attacker_chooses, lo, alpha, [&](AttackState& a) -> std::optional<Result> {
+    a.resolved = false;
+    drive(a);
+    if (a.kind == Kind::at_least) return cut(a);
+    return std::nullopt;
+  });
+}
+
+// The end of a node's search, once every attack is settled against the window: a bound when no
+// attack reaches lo, else the exact value. Attacks bounded only against lo, or against a smaller
+// alpha, may still tie with the best: `revalue` settles each against alpha alone (which can
+// raise alpha, so repeat until nothing moves), or returns the cut an attack makes. Then the tie
+// rules choose.
+template <class Revalue>
+Result Search::conclude(Frame& f, const Node& nd, bool attacker_chooses, double& lo,
+                        const double& alpha, Revalue&& revalue) {
   double top = -kInf;
   for (const AttackState& a : f.attacks) top = std::max(top, a.value);
   if (top < lo) {
@@ -998,17 +1002,12 @@ Result Search::solve(const double* x, int depth, double spent_a, double spent_d,
     r.value = top;
     return r;
   }
-  // V is wanted exactly now. Attacks bounded only against lo, or against a smaller alpha, may
-  // still tie with the best: settle them against alpha alone (this can raise alpha, so repeat
-  // until nothing moves).
-  lo = -kInf;
+  lo = -kInf;  // V is wanted exactly now
   for (bool again = true; again;) {
     again = false;
     for (AttackState& a : f.attacks) {
       if (a.kind != Kind::at_most || a.value < below(alpha)) continue;
-      a.resolved = false;
-      drive(a);
-      if (a.kind == Kind::at_least) return cut(a);
+      if (std::optional<Result> cut = revalue(a)) return *cut;
       again = true;
     }
   }
