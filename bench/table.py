@@ -84,8 +84,8 @@ def main():
     commit = subprocess.run(["git", "-C", args.root, "rev-parse", "--short", "HEAD"], capture_output=True,
                             text=True).stdout.strip()
     print(f"Machine: {machine(context)}; commit {commit or '?'} (plus the working tree).\n")
-    _, early_runs = medians(args.runs)
-    one, two = (early_runs.get(f"capacity/threads={t}") for t in (1, 2))
+    _, runs = medians(args.runs)
+    one, two = (runs.pop(f"capacity/threads={t}", None) for t in (1, 2))
     if one and two:
         print(f"Parallel capacity: a fixed busy loop ran {one[0] / two[0]:.2f}× as fast on 2 threads as on 1 "
               "(2.00× when the second core is all there; read the 1→2 threads column against it).\n")
@@ -120,9 +120,6 @@ def main():
         print(f"| {case} | {fmt_time(p[0])} | {fmt_count(nodes)} | {fmt_count(rate)} | "
               f"{fmt_time(bl[0]) if bl else '-'} | {fmt_count(bl[1].get('nodes')) if bl else '-'} | {ratio} | {speed} |")
 
-    _, runs = medians(args.runs)
-    for t in (1, 2):
-        runs.pop(f"capacity/threads={t}", None)
     runs = collections.OrderedDict(sorted(runs.items()))
     print("\nWhole runs (trace serialised, not written to disk; median of 3):\n")
     print("| run | time | steps/s |")

@@ -284,6 +284,15 @@ struct AttackState {
   Mask reply = 0;
 };
 
+// Attack i of the game's move list, before it is searched.
+AttackState attack_state(const Tables& t, std::uint32_t i) {
+  AttackState s;
+  s.move = &t.game.all_attacker_moves()[i];
+  s.index = i;
+  s.down = t.down[i];
+  return s;
+}
+
 // A child search the node needs, with the window of w it needs decided.
 struct Request {
   ChildSet* set;
@@ -486,7 +495,7 @@ void Search::list_replies(Frame& f, Mask down, double limit) const {
 
 // z = sum over i < j of ||x_i - x_j||^2 in disagreement()'s order of operations, so the same
 // double. A function of its own so that the sum stays in a register: inside see() the compiler
-// kept it on the stack.
+// kept it on the stack. d = 1 skips the inner loop: 3-5% of a decision's instructions.
 double disagreement_of(const double* x, int n, Eigen::Index d) {
   const auto rows = static_cast<std::size_t>(n);
   double z = 0.0;
@@ -757,7 +766,6 @@ Progress Search::advance(const Node& nd, Frame& f, AttackState& a, double lo_a, 
 Result Search::solve_last(const Node& nd, Frame& f, bool attacker_chooses,
                           std::vector<std::uint32_t>::const_iterator next_attack, double lo,
                           double hi) {
-  const std::vector<AttackerMove>& all = t_.game.all_attacker_moves();
   const double hi_a = hi < kInf ? above(hi) : kInf;
   double alpha = -kInf;
   // Values one attack: exact (tie rules applied), or at_most a bound below `floor`. Replies are
@@ -809,10 +817,7 @@ Result Search::solve_last(const Node& nd, Frame& f, bool attacker_chooses,
     if (cuts(f.attacks.front())) return cut(f.attacks.front());
   }
   for (; next_attack != t_.by_cost.end(); ++next_attack) {
-    AttackState a;
-    a.move = &all[*next_attack];
-    a.index = *next_attack;
-    a.down = t_.down[*next_attack];
+    AttackState a = attack_state(t_, *next_attack);
     evaluate(a, floor_now());
     f.attacks.push_back(a);
     if (cuts(a)) return cut(a);
@@ -853,16 +858,8 @@ Result Search::solve(const double* x, int depth, double spent_a, double spent_d,
       attacker_chooses = false;
     }
   }
-  const std::vector<AttackerMove>& all = game.all_attacker_moves();
   auto next_attack = t_.by_cost.end();
-  auto push_attack = [&] {
-    AttackState s;
-    s.move = &all[*next_attack];
-    s.index = *next_attack;
-    s.down = t_.down[*next_attack];
-    f.attacks.push_back(s);
-    ++next_attack;
-  };
+  auto push_attack = [&] { f.attacks.push_back(attack_state(t_, *next_attack++)); };
   if (attacker_chooses) {
     next_attack = t_.first_affordable(spent_a, t);
   } else {
