@@ -215,16 +215,29 @@ int repeat_cases(const Settings& cfg) {
     options.node_limit = cfg.planner_nodes;
     options.parallel_min_work = cfg.parallel_min_work;
     const RollingHorizonPlanner planner(options);
-    std::uint64_t nodes = 0;
+    Plan plan;
     try {
-      for (int i = 0; i < cfg.repeat; ++i) nodes = planner.plan(snapshot, 1).nodes;
+      for (int i = 0; i < cfg.repeat; ++i) plan = planner.plan(snapshot, 1);
     } catch (const PlannerLimitError&) {
       std::printf("%s skipped: over %llu nodes\n", name.c_str(),
                   static_cast<unsigned long long>(cfg.planner_nodes));
       continue;
     }
-    std::printf("%s nodes=%llu x%d\n", name.c_str(), static_cast<unsigned long long>(nodes),
-                cfg.repeat);
+    // Enough of the plan to diff two builds by: the nodes, the value to the bit, the moves.
+    std::printf("%s nodes=%llu value=%a", name.c_str(),
+                static_cast<unsigned long long>(plan.nodes), plan.value);
+    for (std::size_t i = 0; i < plan.actions.size(); ++i) {
+      const Action& a = plan.actions[i];
+      const Action& o = plan.expected_opponent[i];
+      std::printf(" N=%llx S=%llx R=%llx vs N=%llx S=%llx R=%llx",
+                  static_cast<unsigned long long>(a.normal),
+                  static_cast<unsigned long long>(a.strong),
+                  static_cast<unsigned long long>(a.recover),
+                  static_cast<unsigned long long>(o.normal),
+                  static_cast<unsigned long long>(o.strong),
+                  static_cast<unsigned long long>(o.recover));
+    }
+    std::printf(" x%d\n", cfg.repeat);
   }
   return 0;
 }
