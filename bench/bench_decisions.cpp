@@ -224,18 +224,16 @@ int repeat_cases(const Settings& cfg) {
       continue;
     }
     // Enough of the plan to diff two builds by: the nodes, the value to the bit, the moves.
-    std::printf("%s nodes=%llu value=%a", name.c_str(),
-                static_cast<unsigned long long>(plan.nodes), plan.value);
+    std::printf("%s nodes=%llu value=%a", name.c_str(), static_cast<unsigned long long>(plan.nodes),
+                plan.value);
     for (std::size_t i = 0; i < plan.actions.size(); ++i) {
       const Action& a = plan.actions[i];
       const Action& o = plan.expected_opponent[i];
-      std::printf(" N=%llx S=%llx R=%llx vs N=%llx S=%llx R=%llx",
-                  static_cast<unsigned long long>(a.normal),
-                  static_cast<unsigned long long>(a.strong),
-                  static_cast<unsigned long long>(a.recover),
-                  static_cast<unsigned long long>(o.normal),
-                  static_cast<unsigned long long>(o.strong),
-                  static_cast<unsigned long long>(o.recover));
+      std::printf(
+          " N=%llx S=%llx R=%llx vs N=%llx S=%llx R=%llx",
+          static_cast<unsigned long long>(a.normal), static_cast<unsigned long long>(a.strong),
+          static_cast<unsigned long long>(a.recover), static_cast<unsigned long long>(o.normal),
+          static_cast<unsigned long long>(o.strong), static_cast<unsigned long long>(o.recover));
     }
     std::printf(" x%d\n", cfg.repeat);
   }

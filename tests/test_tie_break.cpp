@@ -2,6 +2,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <random>
 #include <vector>
 
 #include "players/tie_break.hpp"
@@ -132,6 +137,77 @@ TEST(Choose, TiedSetIsRelativeToTheBestValueOnly) {
   const std::vector<Candidate> mins = {{c, 0, 0.0}, {b, 2, 1.0}, {a, 1, 1.0}};
   EXPECT_EQ(choose(mins, false, false), 2u);
   EXPECT_EQ(choose(mins, false, true), 1u);
+}
+
+// choose_ranked() must pick what choose() picks from the same candidates sorted by rank, for
+// candidates in any order. Values come from a few near-tied clusters (non-transitive ties
+// included), with signed zeros and NaNs; counts and costs from small sets with near-tied costs.
+TEST(ChooseRanked, PicksWhatChoosePicksFromTheRankedList) {
+  std::mt19937 rng(20261216);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<double> pool = {0.0,          -0.0,        1.0, 1.0 + 0.8e-9,
+                                    1.0 + 1.6e-9, 1.0 - 5e-10, 2.0, -1.0,
+                                    -1.0 - 5e-10, 3.5,         nan, 1e-300};
+  const std::vector<double> costs = {0.0, 1.0, 1.0 + 5e-10, 2.0, 3.0};
+  int nan_fronts = 0;
+  int picked_not_first = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const std::size_t n = 1 + rng() % 9;
+    std::vector<Candidate> ranked;
+    for (std::size_t i = 0; i < n; ++i) {
+      // Mostly finite: a NaN in every candidate would leave nothing to choose among.
+      const double v = pool[rng() % pool.size()];
+      ranked.push_back({std::isnan(v) && rng() % 3 != 0 ? 1.0 : v, static_cast<int>(rng() % 4),
+                        costs[rng() % costs.size()]});
+    }
+    std::vector<std::size_t> rank(n);  // candidate i of the shuffled list is ranked[rank[i]]
+    std::iota(rank.begin(), rank.end(), std::size_t{0});
+    std::shuffle(rank.begin(), rank.end(), rng);
+    for (const bool maximise : {false, true})
+      for (const bool rich : {false, true}) {
+        const std::size_t expected = choose(ranked, maximise, rich);
+        const std::size_t i = choose_ranked(
+            n, maximise, rich, [&](std::size_t j) { return ranked[rank[j]].value; },
+            [&](std::size_t j) { return ranked[rank[j]].count; },
+            [&](std::size_t j) { return ranked[rank[j]].cost; },
+            [&](std::size_t j) { return rank[j]; });
+        ASSERT_LT(i, n);
+        ASSERT_EQ(rank[i], expected) << "trial " << trial;
+        if (std::isnan(ranked.front().value)) ++nan_fronts;
+        if (expected != 0) ++picked_not_first;
+      }
+  }
+  // The draw reaches the cases that matter.
+  EXPECT_GT(nan_fronts, 100);
+  EXPECT_GT(picked_not_first, 10000);
+}
+
+// choose_by_count() is choose() for candidates whose cost is a function of their count.
+TEST(ChooseByCount, PicksWhatChoosePicksWhenCostFollowsCount) {
+  std::mt19937 rng(7);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<double> pool = {0.0, -0.0, 1.0, 1.0 + 0.8e-9, 1.0 + 1.6e-9, 1.0 - 5e-10,
+                                    2.0, -1.0, 3.5, nan,          1e-300};
+  int picked_not_first = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const std::size_t n = 1 + rng() % 9;
+    std::vector<Candidate> c;
+    for (std::size_t i = 0; i < n; ++i) {
+      const int k = static_cast<int>(rng() % 4);
+      c.push_back({pool[rng() % pool.size()], k, 1.5 * k});
+    }
+    for (const bool maximise : {false, true})
+      for (const bool rich : {false, true}) {
+        const std::size_t expected = choose(c, maximise, rich);
+        ASSERT_EQ(choose_by_count(
+                      n, maximise, rich, [&](std::size_t i) { return c[i].value; },
+                      [&](std::size_t i) { return c[i].count; }),
+                  expected)
+            << "trial " << trial;
+        if (expected != 0) ++picked_not_first;
+      }
+  }
+  EXPECT_GT(picked_not_first, 10000);
 }
 
 }  // namespace
