@@ -4,6 +4,7 @@
 #include <boost/asio/thread_pool.hpp>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <bit>
 #include <cmath>
@@ -30,11 +31,34 @@ class PlannerThreads {
   int helpers;
 };
 
-// What the search needs of one attacker move list: the list, what a boost brings up for each
-// move, and the search order.
+// A defender reply and its number of edges, which the tie rules ask for in every pass.
+struct Reply {
+  Mask mask;
+  int count;
+};
+
+// The links one attacker move leaves up. Each edge's state depends on its own jamming level and
+// boost alone, so under a reply r the active set is (plain & ~r) | (boosted & r), for any r:
+// four operations where the link model's general form takes twenty.
+struct MoveLinks {
+  Mask down = 0;     // what a boost brings up
+  Mask plain = 0;    // active with no boost
+  Mask boosted = 0;  // active with every edge boosted
+  int down_count = 0;
+
+  static MoveLinks of(const LinkModel& link, const Action& a) {
+    const Mask down = link.recoverable_mask(a.normal, a.strong);
+    return {down, link.active(a.normal, a.strong, 0), link.active(a.normal, a.strong, ~Mask{0}),
+            popcount(down)};
+  }
+  Mask active(Mask r) const { return (plain & ~r) | (boosted & r); }
+};
+
+// What the search needs of one attacker move list: the list, the links of each move, and the
+// search order.
 struct MoveTable {
   std::shared_ptr<const AttackerMoveList> moves;
-  std::vector<Mask> down;              // per move: what a boost brings up
+  std::vector<MoveLinks> links;        // per move
   std::vector<std::uint32_t> by_cost;  // move indices, dearest first, larger masks first
 };
 
@@ -54,8 +78,7 @@ class MoveTables {
     auto table = std::make_shared<MoveTable>();
     table->moves = build_attacker_moves(*spec, key);
     const AttackerMoveList& all = *table->moves;
-    for (const AttackerMove& mv : all)
-      table->down.push_back(spec->link.recoverable_mask(mv.action.normal, mv.action.strong));
+    for (const AttackerMove& mv : all) table->links.push_back(MoveLinks::of(spec->link, mv.action));
     // Strongest first (dearest, then largest masks): a good attack found early prunes the rest.
     table->by_cost.resize(all.size());
     for (std::size_t i = 0; i < all.size(); ++i)
@@ -106,6 +129,13 @@ double ulp_of(double a, double b, double c) {
   return std::nextafter(m, kInf) - m;
 }
 
+// Bits set in each byte value.
+constexpr std::array<std::uint8_t, 256> kSmallCounts = [] {
+  std::array<std::uint8_t, 256> c{};
+  for (std::size_t i = 1; i < c.size(); ++i) c[i] = static_cast<std::uint8_t>(c[i / 2] + (i & 1));
+  return c;
+}();
+
 // Thrown inside a worker when another worker has failed: the search is being abandoned.
 struct Abandoned {};
 
@@ -117,7 +147,7 @@ std::uint64_t bits(double v) {
 // The rules of one decision in the flat form the hot loop wants, copied once per plan().
 struct Tables {
   Tables(const JamGame& g, const MoveTable& moves, Eigen::Index dims)
-      : game(g), spec(g.spec()), d(dims), down(moves.down), by_cost(moves.by_cost) {
+      : game(g), spec(g.spec()), d(dims), links(moves.links), by_cost(moves.by_cost) {
     n = spec.graph.agents();
     for (const Edge& e : spec.graph.edges()) {
       edge_u.push_back(e.u);
@@ -135,7 +165,7 @@ struct Tables {
   std::vector<int> edge_u;
   std::vector<int> edge_v;
   std::vector<double> weight;
-  const std::vector<Mask>& down;  // per move of game.all_attacker_moves(): what a boost brings up
+  const std::vector<MoveLinks>& links;        // per move of game.all_attacker_moves()
   const std::vector<std::uint32_t>& by_cost;  // move indices, dearest first, larger masks first
   bool needs_group_index = true;
   bool prune = true;  // values are never negative, so the margins above hold
@@ -265,11 +295,70 @@ class ChildSet {
   std::size_t mask_ = 0;
 };
 
+// The values of one last-stage node's leaves, by active set: a leaf is worth its stage payoff,
+// which depends on the active set alone. Open addressing with stamped slots, so that moving on
+// to the next node costs nothing.
+class LeafValues {
+ public:
+  void reset() {
+    if (slots_.empty()) resize(64);
+    if (++stamp_ == 0) {
+      std::fill(slots_.begin(), slots_.end(), Slot{});
+      stamp_ = 1;
+    }
+    count_ = 0;
+  }
+  // The value of `active`, computed by `value(active)` the first time it is asked for.
+  template <class F>
+  double get(Mask active, F&& value) {
+    for (std::size_t i = home(active);; i = (i + 1) & mask_) {
+      const Slot& s = slots_[i];
+      if (s.stamp != stamp_) break;
+      if (s.active == active) return s.value;
+    }
+    const double v = value(active);
+    if (2 * (count_ + 1) > slots_.size()) resize(2 * slots_.size());
+    std::size_t i = home(active);
+    while (slots_[i].stamp == stamp_) i = (i + 1) & mask_;
+    slots_[i] = {active, v, stamp_};
+    ++count_;
+    return v;
+  }
+
+ private:
+  struct Slot {
+    Mask active = 0;
+    double value = 0.0;
+    std::uint32_t stamp = 0;
+  };
+  std::size_t home(Mask active) const {
+    return static_cast<std::size_t>((active * 0x9E3779B97F4A7C15ull) >> shift_);
+  }
+  void resize(std::size_t size) {
+    std::vector<Slot> old;
+    old.swap(slots_);
+    slots_.assign(size, Slot{});
+    mask_ = size - 1;
+    shift_ = 64 - std::countr_zero(size);
+    for (const Slot& s : old) {
+      if (s.stamp != stamp_) continue;
+      std::size_t i = home(s.active);
+      while (slots_[i].stamp == stamp_) i = (i + 1) & mask_;
+      slots_[i] = s;
+    }
+  }
+  std::vector<Slot> slots_;
+  std::size_t mask_ = 0;
+  int shift_ = 64;
+  std::size_t count_ = 0;
+  std::uint32_t stamp_ = 0;
+};
+
 // One attacker move of a node and what its defender reply has been found to be worth.
 struct AttackState {
   const AttackerMove* move = nullptr;
   std::uint32_t index = 0;  // ascending (mask(S), mask(N)) order, for the tie rules
-  Mask down = 0;
+  MoveLinks links;
   bool listed = false;  // replies generated
   // The defender's reply in the opponent's zero-sum game, when it is fixed there.
   bool q_done = false;
@@ -289,8 +378,18 @@ AttackState attack_state(const Tables& t, std::uint32_t i) {
   AttackState s;
   s.move = &t.game.all_attacker_moves()[i];
   s.index = i;
-  s.down = t.down[i];
+  s.links = t.links[i];
   return s;
+}
+
+// The defender's tie rules over n replies, the j-th being reply(j) of a frame's list, worth
+// value(j), in ascending mask order. Returns j. A reply costs cost_recover (finite, > 0 by the
+// scenario's validation) per edge, so the cost follows the count, as choose_by_count() needs.
+template <class Index, class Value>
+std::size_t choose_reply(std::size_t n, bool rich, const Index& reply, const Value& value,
+                         const std::vector<Reply>& replies) {
+  return choose_by_count(n, /*maximise=*/false, rich, value,
+                         [&](std::size_t j) { return replies[reply(j)].count; });
 }
 
 // A child search the node needs, with the window of w it needs decided.
@@ -314,7 +413,7 @@ struct Progress {
 // Scratch space of one recursion depth.
 struct Frame {
   std::vector<AttackState> attacks;
-  std::vector<Mask> replies;  // every listed reply, ascending within an attack's range
+  std::vector<Reply> replies;  // every listed reply, ascending within an attack's range
   std::vector<std::uint32_t> reply_child;
   std::vector<double> reply_value;  // the last stage's reply values, by reply
   ChildSet own;
@@ -348,6 +447,7 @@ class Search {
  public:
   Search(Shared& shared, int max_depth) : s_(shared), t_(shared.tables) {
     state_size_ = static_cast<std::size_t>(t_.n) * static_cast<std::size_t>(t_.d);
+    leaf_state_.resize(state_size_);
     for (int i = 0; i < max_depth; ++i) {
       if (spare_frames.empty()) {
         frames_.push_back(std::make_unique<Frame>());
@@ -406,10 +506,11 @@ class Search {
     }
   }
   Frame& frame(int depth) { return *frames_[static_cast<std::size_t>(depth)]; }
-  void list_replies(Frame& f, Mask down, double limit) const;
+  void list_replies(Frame& f, const MoveLinks& links, double limit) const;
+  static void add_reply(Frame& f, Mask r, int count) { f.replies.push_back({r, count}); }
   Progress defender_choice(const Node& nd, Frame& f, ChildSet& set, const AttackerMove& mv,
-                           bool key_energies, std::uint32_t first, std::uint32_t last, double lo_a,
-                           double hi_a, bool other) const;
+                           const MoveLinks& links, bool key_energies, std::uint32_t first,
+                           std::uint32_t last, double lo_a, double hi_a, bool other) const;
   Progress advance(const Node& nd, Frame& f, AttackState& a, double lo_a, double hi_a);
   Result solve_last(const Node& nd, Frame& f, bool attacker_chooses,
                     std::vector<std::uint32_t>::const_iterator next_attack, double lo, double hi);
@@ -420,6 +521,8 @@ class Search {
   void search_child(const Node& nd, const Request& r);
   void search_batch(const Node& nd, std::vector<Request>& batch);
   void see(const Node& nd, Child& c, double* state);
+  double stage_payoff(const double* x, Mask active, double* next);
+  double leaf_value(const Node& nd, Mask active);
   double group_index(Mask active);
 
   Shared& s_;
@@ -432,6 +535,8 @@ class Search {
   std::vector<Mask> group_keys_;  // c of each active set met, by open addressing
   std::vector<double> group_values_;
   std::vector<double> claim_size_;  // scratch of search_batch
+  LeafValues leaves_;               // of the node solve_last is valuing
+  std::vector<double> leaf_state_;  // scratch: a leaf's X[t+1], never read
   std::size_t group_count_ = 0;
 };
 
@@ -473,23 +578,35 @@ double Search::group_index(Mask active) {
 // Every submask of `down` is visited only when the budget allows them all or when it is the
 // general case: a defender that can afford one recovery against a jam of k edges would otherwise
 // walk 2^k submasks to keep k + 1 of them (a third of a 10-agent run's time).
-void Search::list_replies(Frame& f, Mask down, double limit) const {
+void Search::list_replies(Frame& f, const MoveLinks& links, double limit) const {
+  const Mask down = links.down;
   if (limit < 1.0) {  // nothing affordable, or nothing but the empty move
-    f.replies.push_back(0);
+    add_reply(f, 0, 0);
     return;
   }
   const int fit = limit >= 64.0 ? 64 : static_cast<int>(limit);  // popcount(r) <= limit
   if (fit == 1) {
     // The single edges, ascending after the empty move: the same order as the submasks.
-    f.replies.push_back(0);
-    for_each_bit(down, [&](int e) { f.replies.push_back(bit(e)); });
+    add_reply(f, 0, 0);
+    for_each_bit(down, [&](int e) { add_reply(f, bit(e), 1); });
     return;
   }
-  const bool all = popcount(down) <= fit;
+  // The i-th submask in ascending order has as many bits as i: below 2^8 submasks a table
+  // counts them, where the target's popcount is a dozen instructions (see agents/mask.hpp).
   Mask r = 0;
+  if (links.down_count <= 8) {
+    std::size_t i = 0;
+    do {
+      const int k = kSmallCounts[i++];
+      if (k <= fit) add_reply(f, r, k);
+      r = (r - down) & down;  // next submask, ascending
+    } while (r != 0);
+    return;
+  }
   do {
-    if (all || popcount(r) <= fit) f.replies.push_back(r);
-    r = (r - down) & down;  // next submask, ascending
+    const int k = popcount(r);
+    if (k <= fit) add_reply(f, r, k);
+    r = (r - down) & down;
   } while (r != 0);
 }
 
@@ -521,14 +638,14 @@ double disagreement_of(const double* x, int n, Eigen::Index d) {
 
 // X[t+1] = (I - L_a(E_t)) X[t], z and the stage payoff, in consensus_step's and disagreement's
 // own order of operations, so that every value is the same double the rules compute.
-void Search::see(const Node& nd, Child& c, double* next) {
+double Search::stage_payoff(const double* x, Mask active, double* next) {
   const int n = t_.n;
   const auto rows = static_cast<std::size_t>(n);
-  std::memcpy(next, nd.x, sizeof(double) * state_size_);
+  std::memcpy(next, x, sizeof(double) * state_size_);
   for (Eigen::Index col = 0; col < t_.d; ++col) {
-    const double* xc = nd.x + static_cast<std::size_t>(col) * rows;
+    const double* xc = x + static_cast<std::size_t>(col) * rows;
     double* nc = next + static_cast<std::size_t>(col) * rows;
-    for_each_bit(c.active, [&](int e) {
+    for_each_bit(active, [&](int e) {
       const auto ei = static_cast<std::size_t>(e);
       const auto u = static_cast<std::size_t>(t_.edge_u[ei]);
       const auto v = static_cast<std::size_t>(t_.edge_v[ei]);
@@ -539,9 +656,19 @@ void Search::see(const Node& nd, Child& c, double* next) {
     });
   }
   const double z = disagreement_of(next, n, t_.d);
-  const double cg = t_.needs_group_index ? group_index(c.active) : 0.0;
-  c.payoff = t_.spec.attacker_payoff(z, cg);
+  const double cg = t_.needs_group_index ? group_index(active) : 0.0;
+  return t_.spec.attacker_payoff(z, cg);
+}
+
+void Search::see(const Node& nd, Child& c, double* next) {
+  c.payoff = stage_payoff(nd.x, c.active, next);
   c.seen = true;
+}
+
+// A leaf of the last stage is worth its stage payoff (the value of an empty game is 0).
+double Search::leaf_value(const Node& nd, Mask active) {
+  return leaves_.get(active,
+                     [&](Mask a) { return stage_payoff(nd.x, a, leaf_state_.data()) + 0.0; });
 }
 
 // Searches a child until w < r.low or w > r.high is known, or w itself.
@@ -668,15 +795,14 @@ void Search::search_batch(const Node& nd, std::vector<Request>& batch) {
 // when its value is known to be below lo_a, at least hi_a, or exactly (tie rules applied); else
 // the child search it needs next. Replies are tried largest mask first.
 Progress Search::defender_choice(const Node& nd, Frame& f, ChildSet& set, const AttackerMove& mv,
-                                 bool key_energies, std::uint32_t first, std::uint32_t last,
-                                 double lo_a, double hi_a, bool other) const {
+                                 const MoveLinks& links, bool key_energies, std::uint32_t first,
+                                 std::uint32_t last, double lo_a, double hi_a, bool other) const {
   // A reply's child is looked up only when the scan reaches it: most scans stop at the first.
   auto child_of = [&](std::uint32_t i) {
     if (f.reply_child[i] == kUnlisted) {
-      const Mask r = f.replies[i];
-      f.reply_child[i] = set.find_or_add(
-          t_.spec.link.active(mv.action.normal, mv.action.strong, r), nd.spent_a + mv.cost,
-          nd.spent_d + t_.spec.cost_recover * popcount(r), key_energies);
+      const Reply r = f.replies[i];
+      f.reply_child[i] = set.find_or_add(links.active(r.mask), nd.spent_a + mv.cost,
+                                         nd.spent_d + t_.spec.cost_recover * r.count, key_energies);
     }
     return f.reply_child[i];
   };
@@ -709,17 +835,13 @@ Progress Search::defender_choice(const Node& nd, Frame& f, ChildSet& set, const 
     if (!c.exact && !(c.w_min > above(beta)))
       return {false, Kind::exact, 0.0, 0, {&set, f.reply_child[i], low, above(beta), other}};
   }
-  f.candidates.clear();
   f.picks.clear();
-  for (std::uint32_t i = first; i < last; ++i) {
-    const Child& c = set.children[f.reply_child[i]];
-    if (!c.exact) continue;
-    const Mask r = f.replies[i];
-    f.candidates.push_back({c.w, popcount(r), t_.spec.cost_recover * popcount(r)});
-    f.picks.push_back(i);
-  }
-  const std::size_t pick = choose(f.candidates, /*maximise=*/false, nd.rich_d);
-  return {true, Kind::exact, f.candidates[pick].value, f.replies[f.picks[pick]], {}};
+  for (std::uint32_t i = first; i < last; ++i)
+    if (set.children[f.reply_child[i]].exact) f.picks.push_back(i);
+  const std::uint32_t pick = f.picks[choose_reply(
+      f.picks.size(), nd.rich_d, [&](std::size_t j) { return f.picks[j]; },
+      [&](std::size_t j) { return set.children[f.reply_child[f.picks[j]]].w; }, f.replies)];
+  return {true, Kind::exact, set.children[f.reply_child[pick]].w, f.replies[pick].mask, {}};
 }
 
 // One step of one attack: list its replies (and settle the opponent's choice of reply when that
@@ -729,33 +851,33 @@ Progress Search::advance(const Node& nd, Frame& f, AttackState& a, double lo_a, 
   if (nd.defender_elsewhere && !a.q_done) {
     if (!a.listed) {
       a.q_first = static_cast<std::uint32_t>(f.replies.size());
-      list_replies(f, a.down, nd.limit_d);
+      list_replies(f, a.links, nd.limit_d);
       a.q_last = static_cast<std::uint32_t>(f.replies.size());
       f.reply_child.resize(f.replies.size(), kUnlisted);
       a.listed = true;
     }
     // The opponent's reply is its exact choice in its own game: no window.
-    const Progress q = defender_choice(nd, f, f.other, mv, nd.q_end != nd.t, a.q_first, a.q_last,
-                                       -kInf, kInf, true);
+    const Progress q = defender_choice(nd, f, f.other, mv, a.links, nd.q_end != nd.t, a.q_first,
+                                       a.q_last, -kInf, kInf, true);
     if (!q.resolved) return q;
     a.q_done = true;
     a.q_reply = q.reply;
     a.first = static_cast<std::uint32_t>(f.replies.size());
-    f.replies.push_back(q.reply);
+    add_reply(f, q.reply, popcount(q.reply));
     f.reply_child.push_back(kUnlisted);
     a.last = a.first + 1;
   }
   if (!a.listed) {
     a.first = static_cast<std::uint32_t>(f.replies.size());
     if (nd.defender_chooses)
-      list_replies(f, a.down, nd.limit_d);
+      list_replies(f, a.links, nd.limit_d);
     else
-      f.replies.push_back(nd.known_recover);
+      add_reply(f, nd.known_recover, popcount(nd.known_recover));
     a.last = static_cast<std::uint32_t>(f.replies.size());
     f.reply_child.resize(f.replies.size(), kUnlisted);
     a.listed = true;
   }
-  return defender_choice(nd, f, f.own, mv, !nd.last, a.first, a.last, lo_a, hi_a, false);
+  return defender_choice(nd, f, f.own, mv, a.links, !nd.last, a.first, a.last, lo_a, hi_a, false);
 }
 
 // The game's last stage: every child is a leaf worth its stage payoff, a function of the active
@@ -768,24 +890,20 @@ Result Search::solve_last(const Node& nd, Frame& f, bool attacker_chooses,
                           double hi) {
   const double hi_a = hi < kInf ? above(hi) : kInf;
   double alpha = -kInf;
+  leaves_.reset();
   // Values one attack: exact (tie rules applied), or at_most a bound below `floor`. Replies are
   // valued largest mask first, as the general search tries them: the strongest recovery is the
   // likeliest to prove an attack out.
   auto evaluate = [&](AttackState& a, double floor) {
-    const AttackerMove& mv = *a.move;
     f.replies.clear();
     if (nd.defender_chooses)
-      list_replies(f, a.down, nd.limit_d);
+      list_replies(f, a.links, nd.limit_d);
     else
-      f.replies.push_back(nd.known_recover);
+      add_reply(f, nd.known_recover, popcount(nd.known_recover));
     f.reply_value.resize(f.replies.size());
     for (std::size_t i = f.replies.size(); i-- > 0;) {
-      const Mask r = f.replies[i];
-      const std::uint32_t k = f.own.find_or_add(
-          t_.spec.link.active(mv.action.normal, mv.action.strong, r), 0.0, 0.0, false);
-      Child& c = f.own.children[k];
-      if (!c.seen) see(nd, c, f.own.state(k));
-      const double w = c.payoff + 0.0;  // the value of an empty game is 0
+      const Mask r = f.replies[i].mask;
+      const double w = leaf_value(nd, a.links.active(r));
       if (up(w) < floor) {
         a.kind = Kind::at_most;
         a.value = up(w);
@@ -793,15 +911,15 @@ Result Search::solve_last(const Node& nd, Frame& f, bool attacker_chooses,
       }
       f.reply_value[i] = w;
     }
-    f.candidates.clear();
-    for (std::size_t i = 0; i < f.replies.size(); ++i)
-      f.candidates.push_back({f.reply_value[i], popcount(f.replies[i]),
-                              t_.spec.cost_recover * popcount(f.replies[i])});
-    const std::size_t pick =
-        f.candidates.size() == 1 ? 0 : choose(f.candidates, /*maximise=*/false, nd.rich_d);
+    const std::size_t n = f.replies.size();
+    const std::size_t pick = n == 1
+                                 ? 0
+                                 : choose_reply(
+                                       n, nd.rich_d, [](std::size_t i) { return i; },
+                                       [&](std::size_t i) { return f.reply_value[i]; }, f.replies);
     a.kind = Kind::exact;
-    a.value = f.candidates[pick].value;
-    a.reply = f.replies[pick];
+    a.value = f.reply_value[pick];
+    a.reply = f.replies[pick].mask;
     alpha = std::max(alpha, a.value);
   };
   auto floor_now = [&] { return t_.prune && alpha > -kInf ? std::max(lo, below(alpha)) : lo; };
@@ -865,7 +983,7 @@ Result Search::solve(const double* x, int depth, double spent_a, double spent_d,
   } else {
     AttackState s;
     s.move = &f.fixed;
-    s.down = t_.spec.link.recoverable_mask(f.fixed.action.normal, f.fixed.action.strong);
+    s.links = MoveLinks::of(t_.spec.link, f.fixed.action);
     f.attacks.push_back(s);
   }
 
@@ -1011,20 +1129,22 @@ Result Search::conclude(Frame& f, const Node& nd, bool attacker_chooses, double&
   return choose_attack(f, attacker_chooses, nd);
 }
 
-// The tie rules over the exact attacks, in ascending (mask(S), mask(N)) order.
+// The tie rules over the exact attacks, ranked in ascending (mask(S), mask(N)) order: the
+// attacks are held in search order, and choose_ranked() needs no sorted list.
 Result Search::choose_attack(Frame& f, bool attacker_chooses, const Node& nd) const {
-  f.candidates.clear();
   f.picks.clear();
   for (std::uint32_t i = 0; i < f.attacks.size(); ++i)
     if (f.attacks[i].kind == Kind::exact) f.picks.push_back(i);
-  std::sort(f.picks.begin(), f.picks.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return f.attacks[a].index < f.attacks[b].index;
-  });
-  for (const std::uint32_t i : f.picks)
-    f.candidates.push_back({f.attacks[i].value, f.attacks[i].move->count, f.attacks[i].move->cost});
-  const std::size_t pick = attacker_chooses ? choose(f.candidates, /*maximise=*/true,
-                                                     t_.game.rich(Role::attacker, nd.t, nd.spent_a))
-                                            : 0;
+  // A known or fixed attack is the node's only one.
+  const std::size_t pick =
+      attacker_chooses
+          ? choose_ranked(
+                f.picks.size(), /*maximise=*/true, t_.game.rich(Role::attacker, nd.t, nd.spent_a),
+                [&](std::size_t j) { return f.attacks[f.picks[j]].value; },
+                [&](std::size_t j) { return f.attacks[f.picks[j]].move->count; },
+                [&](std::size_t j) { return f.attacks[f.picks[j]].move->cost; },
+                [&](std::size_t j) { return f.attacks[f.picks[j]].index; })
+          : 0;
   const AttackState& chosen = f.attacks[f.picks[pick]];
   Result r;
   r.kind = Kind::exact;
