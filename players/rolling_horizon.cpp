@@ -610,6 +610,35 @@ void Search::list_replies(Frame& f, const MoveLinks& links, double limit) const 
   } while (r != 0);
 }
 
+// The replies list_replies() lists, in the opposite order (largest mask first), passed to
+// visit(r, count) until it returns false.
+template <class Visit>
+void for_each_reply_down(const MoveLinks& links, double limit, Visit&& visit) {
+  if (limit < 1.0) {
+    visit(Mask{0}, 0);
+    return;
+  }
+  const int fit = limit >= 64.0 ? 64 : static_cast<int>(limit);
+  const Mask down = links.down;
+  if (fit == 1) {
+    for (Mask m = down; m != 0;) {
+      const Mask top = bit(63 - std::countl_zero(m));
+      if (!visit(top, 1)) return;
+      m &= ~top;
+    }
+    visit(Mask{0}, 0);
+    return;
+  }
+  // Submasks descending; the i-th in ascending order has as many bits as i.
+  const bool small = links.down_count <= 8;
+  std::size_t i = small ? (std::size_t{1} << links.down_count) - 1 : 0;
+  for (Mask r = down;; r = (r - 1) & down, --i) {
+    const int k = small ? kSmallCounts[i] : popcount(r);
+    if (k <= fit && !visit(r, k)) return;
+    if (r == 0) return;
+  }
+}
+
 // z = sum over i < j of ||x_i - x_j||^2 in disagreement()'s order of operations, so the same
 // double. A function of its own so that the sum stays in a register: inside see() the compiler
 // kept it on the stack. d = 1 skips the inner loop: 3-5% of a decision's instructions.
@@ -895,28 +924,35 @@ Result Search::solve_last(const Node& nd, Frame& f, bool attacker_chooses,
   // valued largest mask first, as the general search tries them: the strongest recovery is the
   // likeliest to prove an attack out.
   auto evaluate = [&](AttackState& a, double floor) {
+    // Replies are generated as they are valued: most attacks are out after the first.
     f.replies.clear();
-    if (nd.defender_chooses)
-      list_replies(f, a.links, nd.limit_d);
-    else
-      add_reply(f, nd.known_recover, popcount(nd.known_recover));
-    f.reply_value.resize(f.replies.size());
-    for (std::size_t i = f.replies.size(); i-- > 0;) {
-      const Mask r = f.replies[i].mask;
+    f.reply_value.clear();
+    bool out = false;
+    auto value = [&](Mask r, int count) {
       const double w = leaf_value(nd, a.links.active(r));
       if (up(w) < floor) {
         a.kind = Kind::at_most;
         a.value = up(w);
-        return;
+        out = true;
+        return false;
       }
-      f.reply_value[i] = w;
-    }
+      add_reply(f, r, count);
+      f.reply_value.push_back(w);
+      return true;
+    };
+    if (nd.defender_chooses)
+      for_each_reply_down(a.links, nd.limit_d, value);
+    else
+      value(nd.known_recover, popcount(nd.known_recover));
+    if (out) return;
+    // The replies are held largest first: the j-th in ascending order is at n - 1 - j.
     const std::size_t n = f.replies.size();
-    const std::size_t pick = n == 1
-                                 ? 0
-                                 : choose_reply(
-                                       n, nd.rich_d, [](std::size_t i) { return i; },
-                                       [&](std::size_t i) { return f.reply_value[i]; }, f.replies);
+    const std::size_t pick =
+        n - 1 -
+        (n == 1 ? 0
+                : choose_reply(
+                      n, nd.rich_d, [n](std::size_t j) { return n - 1 - j; },
+                      [&](std::size_t j) { return f.reply_value[n - 1 - j]; }, f.replies));
     a.kind = Kind::exact;
     a.value = f.reply_value[pick];
     a.reply = f.replies[pick].mask;
