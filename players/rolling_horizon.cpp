@@ -422,6 +422,7 @@ struct Frame {
   std::vector<std::uint32_t> picks;
   std::vector<Request> batch;
   std::vector<std::uint32_t> claim_order;  // a parallel round's children, largest first
+  std::vector<std::pair<std::uint32_t, double>> bounded;  // solve_last: (attack, bound) pairs
   AttackerMove fixed;
 };
 
@@ -516,7 +517,7 @@ class Search {
                     std::vector<std::uint32_t>::const_iterator next_attack, double lo, double hi);
   template <class Revalue>
   Result conclude(Frame& f, const Node& nd, bool attacker_chooses, double& lo, const double& alpha,
-                  Revalue&& revalue);
+                  double top, Revalue&& revalue);
   Result choose_attack(Frame& f, bool attacker_chooses, const Node& nd) const;
   void search_child(const Node& nd, const Request& r);
   void search_batch(const Node& nd, std::vector<Request>& batch);
@@ -920,16 +921,22 @@ Result Search::solve_last(const Node& nd, Frame& f, bool attacker_chooses,
   const double hi_a = hi < kInf ? above(hi) : kInf;
   double alpha = -kInf;
   leaves_.reset();
-  // Values one attack: exact (tie rules applied), or at_most a bound below `floor`. Replies are
-  // valued largest mask first, as the general search tries them: the strongest recovery is the
-  // likeliest to prove an attack out.
-  auto evaluate = [&](AttackState& a, double floor) {
+  // Values one attack into a: exact (tie rules applied), or at_most a bound below `floor`.
+  // Replies are valued largest mask first, as the general search tries them: the strongest
+  // recovery is the likeliest to prove an attack out.
+  struct Valued {
+    Kind kind;
+    double value;
+    Mask reply;
+  };
+  auto evaluate = [&](const MoveLinks& links, double floor) {
     // Replies are generated as they are valued: most attacks are out after the first.
     f.replies.clear();
     f.reply_value.clear();
+    Valued a{Kind::exact, 0.0, 0};
     bool out = false;
     auto value = [&](Mask r, int count) {
-      const double w = leaf_value(nd, a.links.active(r));
+      const double w = leaf_value(nd, links.active(r));
       if (up(w) < floor) {
         a.kind = Kind::at_most;
         a.value = up(w);
@@ -941,10 +948,10 @@ Result Search::solve_last(const Node& nd, Frame& f, bool attacker_chooses,
       return true;
     };
     if (nd.defender_chooses)
-      for_each_reply_down(a.links, nd.limit_d, value);
+      for_each_reply_down(links, nd.limit_d, value);
     else
       value(nd.known_recover, popcount(nd.known_recover));
-    if (out) return;
+    if (out) return a;
     // The replies are held largest first: the j-th in ascending order is at n - 1 - j.
     const std::size_t n = f.replies.size();
     const std::size_t pick =
@@ -953,34 +960,63 @@ Result Search::solve_last(const Node& nd, Frame& f, bool attacker_chooses,
                 : choose_reply(
                       n, nd.rich_d, [n](std::size_t j) { return n - 1 - j; },
                       [&](std::size_t j) { return f.reply_value[n - 1 - j]; }, f.replies));
-    a.kind = Kind::exact;
     a.value = f.reply_value[pick];
     a.reply = f.replies[pick].mask;
     alpha = std::max(alpha, a.value);
+    return a;
   };
   auto floor_now = [&] { return t_.prune && alpha > -kInf ? std::max(lo, below(alpha)) : lo; };
-  auto cuts = [&](const AttackState& a) { return a.kind == Kind::exact && a.value >= hi_a; };
-  auto cut = [&](const AttackState& a) {
+  auto cuts = [&](const Valued& a) { return a.kind == Kind::exact && a.value >= hi_a; };
+  auto cut = [&](const Valued& a) {
     Result r;
     r.kind = Kind::at_least;
     r.value = down(a.value);
     return r;
   };
+  auto settle = [](AttackState& s, const Valued& a) {
+    s.kind = a.kind;
+    s.value = a.value;
+    s.reply = a.reply;
+  };
+  double top = -kInf;
   if (!attacker_chooses) {
-    evaluate(f.attacks.front(), floor_now());
-    if (cuts(f.attacks.front())) return cut(f.attacks.front());
+    const Valued a = evaluate(f.attacks.front().links, floor_now());
+    if (cuts(a)) return cut(a);
+    settle(f.attacks.front(), a);
+    top = a.value;
   }
+  // Most attacks end bounded, and conclude() needs them only when the node turns out exact and
+  // the bound reaches below(alpha): until then they are an index and a bound, not an
+  // AttackState. An attack bounded below below(alpha) never will (alpha only grows).
+  f.bounded.clear();
   for (; next_attack != t_.by_cost.end(); ++next_attack) {
-    AttackState a = attack_state(t_, *next_attack);
-    evaluate(a, floor_now());
-    f.attacks.push_back(a);
+    const double floor = floor_now();
+    const double before = alpha;
+    const Valued a = evaluate(t_.links[*next_attack], floor);
     if (cuts(a)) return cut(a);
+    top = std::max(top, a.value);
+    if (a.kind == Kind::exact) {
+      f.attacks.push_back(attack_state(t_, *next_attack));
+      settle(f.attacks.back(), a);
+    } else if (!(a.value < below(before))) {
+      f.bounded.emplace_back(*next_attack, a.value);
+    }
   }
-  return conclude(f, nd, attacker_chooses, lo, alpha, [&](AttackState& a) -> std::optional<Result> {
-    evaluate(a, floor_now());
-    if (cuts(a)) return cut(a);
-    return std::nullopt;
-  });
+  // Revalued in search order among themselves, as conclude() would: the first to cut decides
+  // the bound returned. Exact attacks are never revalued, so their place does not matter.
+  if (!(top < lo))
+    for (const auto& [i, bound] : f.bounded) {
+      if (bound < below(alpha)) continue;
+      f.attacks.push_back(attack_state(t_, i));
+      settle(f.attacks.back(), {Kind::at_most, bound, 0});
+    }
+  return conclude(f, nd, attacker_chooses, lo, alpha, top,
+                  [&](AttackState& s) -> std::optional<Result> {
+                    const Valued a = evaluate(s.links, floor_now());
+                    if (cuts(a)) return cut(a);
+                    settle(s, a);
+                    return std::nullopt;
+                  });
 }
 
 Result Search::solve(const double* x, int depth, double spent_a, double spent_d, Step t, Step end,
@@ -1129,23 +1165,23 @@ Result Search::solve(const double* x, int depth, double spent_a, double spent_d,
     }
   }
 
-  return conclude(f, nd, attacker_chooses, lo, alpha, [&](AttackState& a) -> std::optional<Result> {
-    a.resolved = false;
-    drive(a);
-    if (a.kind == Kind::at_least) return cut(a);
-    return std::nullopt;
-  });
+  return conclude(f, nd, attacker_chooses, lo, alpha, -kInf,
+                  [&](AttackState& a) -> std::optional<Result> {
+                    a.resolved = false;
+                    drive(a);
+                    if (a.kind == Kind::at_least) return cut(a);
+                    return std::nullopt;
+                  });
 }
 
 // The end of a node's search, once every attack is settled against the window: a bound when no
 // attack reaches lo, else the exact value. Attacks bounded only against lo, or against a smaller
 // alpha, may still tie with the best: `revalue` settles each against alpha alone (which can
 // raise alpha, so repeat until nothing moves), or returns the cut an attack makes. Then the tie
-// rules choose.
+// rules choose. `top` is the largest value or bound of the attacks not kept in f.attacks.
 template <class Revalue>
 Result Search::conclude(Frame& f, const Node& nd, bool attacker_chooses, double& lo,
-                        const double& alpha, Revalue&& revalue) {
-  double top = -kInf;
+                        const double& alpha, double top, Revalue&& revalue) {
   for (const AttackState& a : f.attacks) top = std::max(top, a.value);
   if (top < lo) {
     Result r;
