@@ -989,10 +989,26 @@ Result Search::solve_last(const Node& nd, Frame& f, bool attacker_chooses,
   // the bound reaches below(alpha): until then they are an index and a bound, not an
   // AttackState. An attack bounded below below(alpha) never will (alpha only grows).
   f.bounded.clear();
+  // The reply valued first (the largest the defender can afford) settles most attacks: it is
+  // tried here before the general loop, with the same bound.
+  const int fit = nd.limit_d < 1.0 ? 0 : nd.limit_d >= 64.0 ? 64 : static_cast<int>(nd.limit_d);
+  auto first_reply = [&](const MoveLinks& links) {
+    if (!nd.defender_chooses) return nd.known_recover;
+    Mask r = links.down;
+    for (int k = links.down_count; k > fit; --k) r &= r - 1;  // its `fit` highest edges
+    return r;
+  };
   for (; next_attack != t_.by_cost.end(); ++next_attack) {
+    const MoveLinks& links = t_.links[*next_attack];
     const double floor = floor_now();
+    const double first = up(leaf_value(nd, links.active(first_reply(links))));
+    if (first < floor) {
+      top = std::max(top, first);
+      if (!(first < below(alpha))) f.bounded.emplace_back(*next_attack, first);
+      continue;
+    }
     const double before = alpha;
-    const Valued a = evaluate(t_.links[*next_attack], floor);
+    const Valued a = evaluate(links, floor);
     if (cuts(a)) return cut(a);
     top = std::max(top, a.value);
     if (a.kind == Kind::exact) {
