@@ -10,10 +10,14 @@ struct PlannerOptions {
   std::uint64_t node_limit = 20'000'000;
   // Threads the search runs on (results do not depend on it).
   int threads = 1;
-  // A round of children is searched in parallel only when (children x the node's attacks) reaches
-  // this: smaller rounds do not repay waking a thread. Not a scenario key; tests set it to 0 to
-  // send every eligible round through the parallel path.
+  // Which rounds of children are searched in parallel (results do not depend on it; neither is
+  // a scenario key). A round whose children are last-stage nodes goes parallel only when its
+  // predicted time on one thread (children x the planner's running mean time per child) reaches
+  // parallel_min_ns: smaller rounds do not repay waking a thread. Until the planner has timed a
+  // round, it goes by (children x the node's attacks) >= parallel_min_work. Tests set
+  // parallel_min_work to 0 to send every eligible round through the parallel path.
   std::size_t parallel_min_work = 2048;
+  double parallel_min_ns = 200'000;
 };
 
 }  // namespace jamsim

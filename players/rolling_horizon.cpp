@@ -7,6 +7,7 @@
 #include <array>
 #include <atomic>
 #include <bit>
+#include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <cstring>
@@ -29,6 +30,9 @@ class PlannerThreads {
       : pool(static_cast<std::size_t>(threads - 1)), helpers(threads - 1) {}
   boost::asio::thread_pool pool;
   int helpers;
+  // Running mean of the time one last-stage child takes to search, in ns (0: none timed yet),
+  // over this planner's rounds. Only which thread searches a child depends on it.
+  std::atomic<double> child_ns{0.0};
 };
 
 // A defender reply and its number of edges, which the tie rules ask for in every pass.
@@ -188,10 +192,12 @@ struct Shared {
       : tables(g, moves, dims),
         limit(options.node_limit),
         parallel_min_work(options.parallel_min_work),
+        parallel_min_ns(options.parallel_min_ns),
         workers(w) {}
   Tables tables;
   std::uint64_t limit;
   std::size_t parallel_min_work;
+  double parallel_min_ns;
   PlannerThreads* workers;
   std::uint64_t parallel_rounds = 0;  // written by the planning thread only
   std::atomic<std::uint64_t> nodes{0};
@@ -753,20 +759,45 @@ struct Region {
   std::size_t done = 0;  // under `lock`
   std::mutex lock;
   std::condition_variable all_done;
-  std::exception_ptr error;  // the first failure, under `lock`
+  std::exception_ptr error;          // the first failure, under `lock`
+  std::atomic<double> busy_ns{0.0};  // the workers' time in the loop, summed
 };
 
 void Search::search_batch(const Node& nd, std::vector<Request>& batch) {
   const std::size_t count = batch.size();
   // Parallel at depths 1 and 2 only, where the children have subtrees: a root round holds few
   // children of very different sizes (an attacker that saves its energy has a far larger
-  // subtree than one that spends it), while a depth-1 or depth-2 round holds many. A round too
-  // small to repay waking a thread (count x attacks below parallel_min_work) stays on this one.
-  const bool parallel = !helpers_.empty() && !in_parallel_ && nd.t < nd.end && count >= 2 &&
-                        (nd.depth == 1 || nd.depth == 2) &&
-                        count * frame(nd.depth).attacks.size() >= s_.parallel_min_work;
+  // subtree than one that spends it), while a depth-1 or depth-2 round holds many. A round of
+  // last-stage children too small to repay waking a thread (count x attacks below
+  // parallel_min_work) stays on this one; children with stages below them always repay it (on
+  // random m = 12, h = 4, B = 2 such rounds held a third of the two-thread time, serial).
+  // The cost of a last-stage child depends on how soon its attacks are bounded out, which no
+  // count predicts (16 children took 75 us in one tree and 350 us in another), so the planner
+  // times its rounds: rounds under about 100 us gained nothing from a second thread here.
+  const bool eligible = !helpers_.empty() && !in_parallel_ && nd.t < nd.end && count >= 2 &&
+                        (nd.depth == 1 || nd.depth == 2);
+  const bool leaves = nd.t + 1 == nd.end;
+  bool parallel = eligible && !leaves;
+  std::atomic<double>* child_ns = eligible && leaves ? &s_.workers->child_ns : nullptr;
+  if (child_ns) {
+    const double per_child = child_ns->load(std::memory_order_relaxed);
+    parallel = s_.parallel_min_work == 0 ||
+               (per_child > 0.0 ? static_cast<double>(count) * per_child >= s_.parallel_min_ns
+                                : count * frame(nd.depth).attacks.size() >= s_.parallel_min_work);
+  }
+  const auto start =
+      child_ns ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
+  // A round's time on one thread: its wall time when serial, the workers' busy time when not.
+  auto learn = [&](double ns) {
+    const double sample = ns / static_cast<double>(count);
+    const double old = child_ns->load(std::memory_order_relaxed);
+    child_ns->store(old > 0.0 ? 0.8 * old + 0.2 * sample : sample, std::memory_order_relaxed);
+  };
   if (!parallel) {
     for (const Request& r : batch) search_child(nd, r);
+    if (child_ns)
+      learn(std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start)
+                .count());
     return;
   }
   // Claim the largest searches first, or the last one claimed (often the child where the
@@ -791,7 +822,9 @@ void Search::search_batch(const Node& nd, std::vector<Request>& batch) {
   auto region = std::make_shared<Region>();
   region->count = count;
   const Node node = nd;
-  auto work = [region, &batch, &order, node](Search& search) {
+  const bool timed = child_ns != nullptr;
+  auto work = [region, &batch, &order, node, timed](Search& search) {
+    auto mark = timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
     for (;;) {
       const std::size_t i = region->next.fetch_add(1, std::memory_order_relaxed);
       if (i >= region->count) return;
@@ -804,6 +837,12 @@ void Search::search_batch(const Node& nd, std::vector<Request>& batch) {
       } catch (...) {
         search.s_.failed.store(true, std::memory_order_relaxed);
         failure = std::current_exception();
+      }
+      if (timed) {  // counted before `done`, so that the waiting thread sees every child's time
+        const auto now = std::chrono::steady_clock::now();
+        region->busy_ns.fetch_add(std::chrono::duration<double, std::nano>(now - mark).count(),
+                                  std::memory_order_relaxed);
+        mark = now;
       }
       const std::lock_guard<std::mutex> hold(region->lock);
       if (failure && !region->error) region->error = failure;
@@ -819,6 +858,7 @@ void Search::search_batch(const Node& nd, std::vector<Request>& batch) {
   std::unique_lock<std::mutex> hold(region->lock);
   region->all_done.wait(hold, [&] { return region->done == region->count; });
   if (region->error) std::rethrow_exception(region->error);
+  if (child_ns) learn(region->busy_ns.load(std::memory_order_relaxed));
 }
 
 // The defender's choice among the replies [first, last) of one attack (a min node): resolved

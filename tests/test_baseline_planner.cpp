@@ -232,5 +232,42 @@ TEST(BaselinePlanner, TwoThreadsPlanLargeDecisionsExactlyAsOne) {
   EXPECT_GT(rounds, 0u) << "no round of these decisions was large enough to run in parallel";
 }
 
+// Which rounds go parallel: rounds of last-stage children by their predicted time (the planner's
+// running time per child), rounds of children with stages below them always. The thread that
+// searches a child never changes what is found.
+TEST(BaselinePlanner, RoundsGoParallelByTheirPredictedTime) {
+  auto plan_with = [](double min_ns, std::size_t min_work, int horizon) {
+    PlannerOptions o;
+    o.threads = 2;
+    o.parallel_min_ns = min_ns;
+    o.parallel_min_work = min_work;
+    const RollingHorizonPlanner planner(o);
+    bench::DecisionCase c;
+    c.family = bench::Family::random;
+    c.m = 10;
+    c.horizon = c.opponent_horizon = horizon;
+    c.budget = 2;
+    c.who = Role::attacker;
+    Plan last;
+    for (int i = 0; i < 3; ++i) last = planner.plan(bench::make_snapshot(c), 1);
+    return last;
+  };
+  const Plan one = RollingHorizonPlanner{}.plan(
+      bench::make_snapshot({bench::Family::random, 10, 3, 3, 2, Role::attacker}), 1);
+  // h = 3: every eligible round holds last-stage children. Once a round is timed, a threshold
+  // of 0 sends all of them to both threads, an unreachable one none.
+  const Plan all = plan_with(0.0, 2048, 3);
+  const Plan none = plan_with(1e300, 2048, 3);
+  EXPECT_GT(all.parallel_rounds, 10u);
+  EXPECT_EQ(none.parallel_rounds, 0u);
+  for (const Plan* p : {&all, &none}) {
+    EXPECT_EQ(p->actions, one.actions);
+    EXPECT_EQ(p->value, one.value);
+    EXPECT_EQ(p->nodes, one.nodes);
+  }
+  // h = 4: depth-1 rounds hold children with subtrees, parallel whatever the thresholds.
+  EXPECT_GT(plan_with(1e300, ~std::size_t{0}, 4).parallel_rounds, 0u);
+}
+
 }  // namespace
 }  // namespace jamsim
