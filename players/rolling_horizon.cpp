@@ -419,12 +419,11 @@ struct Progress {
 // Scratch space of one recursion depth.
 struct Frame {
   std::vector<AttackState> attacks;
-  std::vector<Reply> replies;  // every listed reply, ascending within an attack's range
+  std::vector<Reply> replies;  // ascending within an attack's range; solve_last: descending
   std::vector<std::uint32_t> reply_child;
-  std::vector<double> reply_value;  // the last stage's reply values, by reply
+  std::vector<double> reply_value;  // solve_last: the values of f.replies, largest first
   ChildSet own;
   ChildSet other;
-  std::vector<Candidate> candidates;
   std::vector<std::uint32_t> picks;
   std::vector<Request> batch;
   std::vector<std::uint32_t> claim_order;  // a parallel round's children, largest first

@@ -203,11 +203,14 @@ TEST(BaselinePlanner, RealPlannerChoosesTheSamePlansOnRandomDecisions) {
   EXPECT_EQ(bit_equal, compared);
 }
 
-// The benchmark's larger decisions, with the default threshold: two threads search their rounds
-// in parallel (largest children first) and must find exactly what one thread finds.
+// The benchmark's larger decisions, with the default count threshold: two threads search their
+// rounds in parallel (largest children first) and must find exactly what one thread finds. The
+// time threshold is 0, so that which rounds go parallel does not depend on the machine's speed
+// (with the default, a slow first round can keep every later one on one thread).
 TEST(BaselinePlanner, TwoThreadsPlanLargeDecisionsExactlyAsOne) {
   PlannerOptions two;
   two.threads = 2;
+  two.parallel_min_ns = 0.0;
   const RollingHorizonPlanner one_thread;
   const RollingHorizonPlanner two_threads(two);
   std::uint64_t rounds = 0;
