@@ -501,8 +501,8 @@ class Search {
     bool defender_elsewhere;
     Mask known_recover;
     bool rich_d;
-    double limit_d;  // affordable recoveries (JamGame's fits(), as a double)
-    bool last;       // t == end: children are leaves
+    int fit_d;  // most edges a reply may recover (JamGame's fits(), in 0..64)
+    bool last;  // t == end: children are leaves
   };
 
   void count_node() {
@@ -512,7 +512,7 @@ class Search {
     }
   }
   Frame& frame(int depth) { return *frames_[static_cast<std::size_t>(depth)]; }
-  void list_replies(Frame& f, const MoveLinks& links, double limit) const;
+  void list_replies(Frame& f, const MoveLinks& links, int fit) const;
   static void add_reply(Frame& f, Mask r, int count) { f.replies.push_back({r, count}); }
   Progress defender_choice(const Node& nd, Frame& f, ChildSet& set, const AttackerMove& mv,
                            const MoveLinks& links, bool key_energies, std::uint32_t first,
@@ -584,13 +584,12 @@ double Search::group_index(Mask active) {
 // Every submask of `down` is visited only when the budget allows them all or when it is the
 // general case: a defender that can afford one recovery against a jam of k edges would otherwise
 // walk 2^k submasks to keep k + 1 of them (a third of a 10-agent run's time).
-void Search::list_replies(Frame& f, const MoveLinks& links, double limit) const {
+void Search::list_replies(Frame& f, const MoveLinks& links, int fit) const {
   const Mask down = links.down;
-  if (limit < 1.0) {  // nothing affordable, or nothing but the empty move
+  if (fit == 0) {  // nothing affordable, or nothing but the empty move
     add_reply(f, 0, 0);
     return;
   }
-  const int fit = limit >= 64.0 ? 64 : static_cast<int>(limit);  // popcount(r) <= limit
   if (fit == 1) {
     // The single edges, ascending after the empty move: the same order as the submasks.
     add_reply(f, 0, 0);
@@ -619,12 +618,11 @@ void Search::list_replies(Frame& f, const MoveLinks& links, double limit) const 
 // The replies list_replies() lists, in the opposite order (largest mask first), passed to
 // visit(r, count) until it returns false.
 template <class Visit>
-void for_each_reply_down(const MoveLinks& links, double limit, Visit&& visit) {
-  if (limit < 1.0) {
+void for_each_reply_down(const MoveLinks& links, int fit, Visit&& visit) {
+  if (fit == 0) {
     visit(Mask{0}, 0);
     return;
   }
-  const int fit = limit >= 64.0 ? 64 : static_cast<int>(limit);
   const Mask down = links.down;
   if (fit == 1) {
     for (Mask m = down; m != 0;) {
@@ -643,6 +641,13 @@ void for_each_reply_down(const MoveLinks& links, double limit, Visit&& visit) {
     if (k <= fit && !visit(r, k)) return;
     if (r == 0) return;
   }
+}
+
+// The first reply for_each_reply_down() visits: the largest, `down`'s `fit` highest edges.
+Mask largest_reply(const MoveLinks& links, int fit) {
+  Mask r = links.down;
+  for (int k = links.down_count; k > fit; --k) r &= r - 1;  // drop the lowest edge
+  return r;
 }
 
 // z = sum over i < j of ||x_i - x_j||^2 in disagreement()'s order of operations, so the same
@@ -920,7 +925,7 @@ Progress Search::advance(const Node& nd, Frame& f, AttackState& a, double lo_a, 
   if (nd.defender_elsewhere && !a.q_done) {
     if (!a.listed) {
       a.q_first = static_cast<std::uint32_t>(f.replies.size());
-      list_replies(f, a.links, nd.limit_d);
+      list_replies(f, a.links, nd.fit_d);
       a.q_last = static_cast<std::uint32_t>(f.replies.size());
       f.reply_child.resize(f.replies.size(), kUnlisted);
       a.listed = true;
@@ -939,7 +944,7 @@ Progress Search::advance(const Node& nd, Frame& f, AttackState& a, double lo_a, 
   if (!a.listed) {
     a.first = static_cast<std::uint32_t>(f.replies.size());
     if (nd.defender_chooses)
-      list_replies(f, a.links, nd.limit_d);
+      list_replies(f, a.links, nd.fit_d);
     else
       add_reply(f, nd.known_recover, popcount(nd.known_recover));
     a.last = static_cast<std::uint32_t>(f.replies.size());
@@ -987,7 +992,7 @@ Result Search::solve_last(const Node& nd, Frame& f, bool attacker_chooses,
       return true;
     };
     if (nd.defender_chooses)
-      for_each_reply_down(links, nd.limit_d, value);
+      for_each_reply_down(links, nd.fit_d, value);
     else
       value(nd.known_recover, popcount(nd.known_recover));
     if (out) return a;
@@ -1030,12 +1035,8 @@ Result Search::solve_last(const Node& nd, Frame& f, bool attacker_chooses,
   f.bounded.clear();
   // The reply valued first (the largest the defender can afford) settles most attacks: it is
   // tried here before the general loop, with the same bound.
-  const int fit = nd.limit_d < 1.0 ? 0 : nd.limit_d >= 64.0 ? 64 : static_cast<int>(nd.limit_d);
   auto first_reply = [&](const MoveLinks& links) {
-    if (!nd.defender_chooses) return nd.known_recover;
-    Mask r = links.down;
-    for (int k = links.down_count; k > fit; --k) r &= r - 1;  // its `fit` highest edges
-    return r;
+    return nd.defender_chooses ? largest_reply(links, nd.fit_d) : nd.known_recover;
   };
   for (; next_attack != t_.by_cost.end(); ++next_attack) {
     const MoveLinks& links = t_.links[*next_attack];
@@ -1133,9 +1134,10 @@ Result Search::solve(const double* x, int depth, double spent_a, double spent_d,
   nd.defender_chooses = !known_defence && !nd.defender_elsewhere;
   nd.rich_d = game.rich(Role::defender, t, spent_d);
   const double budget_d = t_.spec.player(Role::defender).energy.supply(t) - spent_d;
-  nd.limit_d = budget_d + kEnergyTolerance < 0.0
-                   ? -1.0
-                   : (budget_d + kEnergyTolerance) / t_.spec.cost_recover;
+  const double limit_d = budget_d + kEnergyTolerance < 0.0
+                             ? -1.0
+                             : (budget_d + kEnergyTolerance) / t_.spec.cost_recover;
+  nd.fit_d = limit_d < 1.0 ? 0 : limit_d >= 64.0 ? 64 : static_cast<int>(limit_d);
   nd.last = t == end;
 
   if (nd.last && !q_elsewhere) return solve_last(nd, f, attacker_chooses, next_attack, lo, hi);
