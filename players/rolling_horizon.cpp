@@ -651,9 +651,11 @@ Mask largest_reply(const MoveLinks& links, int fit) {
 }
 
 // z = sum over i < j of ||x_i - x_j||^2 in disagreement()'s order of operations, so the same
-// double. A function of its own so that the sum stays in a register: inside see() the compiler
-// kept it on the stack. d = 1 skips the inner loop: 3-5% of a decision's instructions.
-double disagreement_of(const double* x, int n, Eigen::Index d) {
+// double. A function of its own, never inlined, so that the sum stays in a register: inlined
+// into stage_payoff() it was kept on the stack, and every addition waited for the store of the
+// one before (10-30% of a decision's time). d = 1 skips the inner loop: 3-5% of a decision's
+// instructions.
+[[gnu::noinline]] double disagreement_of(const double* x, int n, Eigen::Index d) {
   const auto rows = static_cast<std::size_t>(n);
   double z = 0.0;
   if (d == 1) {
