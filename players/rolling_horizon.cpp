@@ -188,18 +188,20 @@ struct Tables {
 // State shared by every worker of one plan(): the node count and the limit, the thread pool.
 struct Shared {
   Shared(const JamGame& g, const MoveTable& moves, Eigen::Index dims, const PlannerOptions& options,
-         PlannerThreads* w)
+         PlannerThreads* w, std::shared_ptr<const GameSpec> scenario)
       : tables(g, moves, dims),
         limit(options.node_limit),
         parallel_min_work(options.parallel_min_work),
         parallel_min_ns(options.parallel_min_ns),
-        workers(w) {}
+        workers(w),
+        spec(std::move(scenario)) {}
   Tables tables;
   std::uint64_t limit;
   std::size_t parallel_min_work;
   double parallel_min_ns;
   PlannerThreads* workers;
-  std::uint64_t parallel_rounds = 0;  // written by the planning thread only
+  std::shared_ptr<const GameSpec> spec;  // the scenario tables.spec belongs to
+  std::uint64_t parallel_rounds = 0;     // written by the planning thread only
   std::atomic<std::uint64_t> nodes{0};
   std::atomic<bool> failed{false};
 };
@@ -431,6 +433,80 @@ struct Frame {
   AttackerMove fixed;
 };
 
+// c of each active set met, by open addressing. c depends on the graph and the active set
+// alone, so the values stay true from one decision to the next while the scenario is the same:
+// a run meets the same active sets decision after decision (Graph::group_index was 9% of a
+// one-node decision's instructions).
+class GroupIndexCache {
+ public:
+  // Keeps what is cached when `spec` is the scenario it was computed for; holding the pointer
+  // keeps that scenario alive, so a new one can never reuse its address.
+  void use(const std::shared_ptr<const GameSpec>& spec) {
+    if (spec == spec_ && count_ < kMaxEntries) return;
+    spec_ = spec;
+    slots_.assign(1024, Slot{});
+    count_ = 0;
+  }
+  template <class F>
+  double get(Mask active, F&& compute) {
+    std::size_t i = home(active, slots_.size() - 1);
+    for (;; i = (i + 1) & (slots_.size() - 1)) {
+      if (!slots_[i].used) break;
+      if (slots_[i].active == active) return slots_[i].value;
+    }
+    const double c = compute(active);
+    if (2 * (count_ + 1) > slots_.size()) {
+      grow();
+      i = home(active, slots_.size() - 1);
+      while (slots_[i].used) i = (i + 1) & (slots_.size() - 1);
+    }
+    slots_[i] = {active, c, true};
+    ++count_;
+    return c;
+  }
+
+ private:
+  // A flag, not a reserved key: with 64 edges every mask is an active set.
+  struct Slot {
+    Mask active = 0;
+    double value = 0.0;
+    bool used = false;
+  };
+  // At most 2^19 slots (12 MiB): a long run on a large graph starts afresh rather than growing
+  // without end.
+  static constexpr std::size_t kMaxEntries = std::size_t{1} << 18;
+  static std::size_t home(Mask key, std::size_t mask) {
+    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 20) & mask;
+  }
+  void grow() {
+    std::vector<Slot> old(slots_.size() * 2);
+    old.swap(slots_);
+    const std::size_t mask = slots_.size() - 1;
+    for (const Slot& s : old) {
+      if (!s.used) continue;
+      std::size_t k = home(s.active, mask);
+      while (slots_[k].used) k = (k + 1) & mask;
+      slots_[k] = s;
+    }
+  }
+  std::shared_ptr<const GameSpec> spec_;
+  std::vector<Slot> slots_;
+  std::size_t count_ = 0;
+};
+
+// What a Search keeps from one plan() to the next on the same thread: its frames (megabytes on
+// the larger trees, whose pages would otherwise be faulted in afresh), its other scratch and the
+// c cache. Building and freeing them was a third of a one-node decision's instructions. Every
+// Search of a plan() is built and destroyed on the planning thread, helpers' included.
+struct Scratch {
+  std::vector<std::unique_ptr<Frame>> frames;
+  GroupIndexCache groups;
+  LeafValues leaves;               // of the node solve_last is valuing
+  std::vector<double> leaf_state;  // a leaf's X[t+1], never read
+  std::vector<double> claim_size;  // of search_batch
+};
+thread_local std::vector<std::unique_ptr<Scratch>> spare_scratch;
+
 // One worker's search over one decision's game. A node is (X[t], spent_A, spent_D) at stage t of
 // a game that ends at `end`; `own` is the decider's game (known moves fixed, the opponent's free
 // moves from its zero-sum continuation), otherwise a zero-sum continuation game where both move
@@ -444,32 +520,25 @@ struct Frame {
 // of a round are searched together, on several threads when there are several), deeper nodes
 // one child at a time. Which children are searched with which windows does not depend on the
 // number of threads, so neither does anything in the result, `nodes` included.
-// Scratch frames outlive a plan(): the next decision planned on the same thread reuses their
-// memory instead of faulting in fresh pages (they hold megabytes on the larger trees). Every
-// Search of a plan() is built and destroyed on the planning thread, helpers' included.
-thread_local std::vector<std::unique_ptr<Frame>> spare_frames;
-
 class Search {
  public:
   Search(Shared& shared, int max_depth) : s_(shared), t_(shared.tables) {
-    state_size_ = static_cast<std::size_t>(t_.n) * static_cast<std::size_t>(t_.d);
-    leaf_state_.resize(state_size_);
-    for (int i = 0; i < max_depth; ++i) {
-      if (spare_frames.empty()) {
-        frames_.push_back(std::make_unique<Frame>());
-      } else {
-        frames_.push_back(std::move(spare_frames.back()));
-        spare_frames.pop_back();
-      }
+    if (spare_scratch.empty()) {
+      scratch_ = std::make_unique<Scratch>();
+    } else {
+      scratch_ = std::move(spare_scratch.back());
+      spare_scratch.pop_back();
     }
-    group_keys_.assign(1024, kNoKey);
-    group_values_.assign(1024, 0.0);
+    state_size_ = static_cast<std::size_t>(t_.n) * static_cast<std::size_t>(t_.d);
+    scratch_->leaf_state.resize(state_size_);
+    auto& frames = scratch_->frames;
+    while (frames.size() < static_cast<std::size_t>(max_depth))
+      frames.push_back(std::make_unique<Frame>());
+    scratch_->groups.use(shared.spec);
   }
   Search(const Search&) = delete;
   Search& operator=(const Search&) = delete;
-  ~Search() {
-    for (auto& f : frames_) spare_frames.push_back(std::move(f));
-  }
+  ~Search() { spare_scratch.push_back(std::move(scratch_)); }
 
   Result solve(const double* x, int depth, double spent_a, double spent_d, Step t, Step end,
                bool own, double lo, double hi);
@@ -484,7 +553,6 @@ class Search {
   void set_helpers(std::vector<Search*> helpers) { helpers_ = std::move(helpers); }
 
  private:
-  static constexpr Mask kNoKey = ~Mask{0};
   static constexpr std::uint32_t kUnlisted = ~std::uint32_t{0};
 
   // Everything a node's helpers need to know about the node being solved.
@@ -511,7 +579,7 @@ class Search {
       flush();
     }
   }
-  Frame& frame(int depth) { return *frames_[static_cast<std::size_t>(depth)]; }
+  Frame& frame(int depth) { return *scratch_->frames[static_cast<std::size_t>(depth)]; }
   void list_replies(Frame& f, const MoveLinks& links, int fit) const;
   static void add_reply(Frame& f, Mask r, int count) { f.replies.push_back({r, count}); }
   Progress defender_choice(const Node& nd, Frame& f, ChildSet& set, const AttackerMove& mv,
@@ -534,49 +602,14 @@ class Search {
   Shared& s_;
   const Tables& t_;
   std::size_t state_size_ = 0;
-  std::vector<std::unique_ptr<Frame>> frames_;
+  std::unique_ptr<Scratch> scratch_;
   std::uint64_t pending_ = 0;
   bool in_parallel_ = false;
   std::vector<Search*> helpers_;  // other workers' searches, used from depth 0 and 1 only
-  std::vector<Mask> group_keys_;  // c of each active set met, by open addressing
-  std::vector<double> group_values_;
-  std::vector<double> claim_size_;  // scratch of search_batch
-  LeafValues leaves_;               // of the node solve_last is valuing
-  std::vector<double> leaf_state_;  // scratch: a leaf's X[t+1], never read
-  std::size_t group_count_ = 0;
 };
 
 double Search::group_index(Mask active) {
-  std::size_t mask = group_keys_.size() - 1;
-  auto home = [&](Mask key) {
-    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 20) & mask;
-  };
-  std::size_t i = home(active);
-  for (;; i = (i + 1) & mask) {
-    if (group_keys_[i] == active) return group_values_[i];
-    if (group_keys_[i] == kNoKey) break;
-  }
-  const double c = t_.spec.graph.group_index(active);
-  if (2 * (group_count_ + 1) > group_keys_.size()) {
-    std::vector<Mask> keys(group_keys_.size() * 2, kNoKey);
-    std::vector<double> values(keys.size(), 0.0);
-    mask = keys.size() - 1;
-    for (std::size_t j = 0; j < group_keys_.size(); ++j) {
-      if (group_keys_[j] == kNoKey) continue;
-      std::size_t k = home(group_keys_[j]);
-      while (keys[k] != kNoKey) k = (k + 1) & mask;
-      keys[k] = group_keys_[j];
-      values[k] = group_values_[j];
-    }
-    group_keys_.swap(keys);
-    group_values_.swap(values);
-    i = home(active);
-    while (group_keys_[i] != kNoKey) i = (i + 1) & mask;
-  }
-  group_keys_[i] = active;
-  group_values_[i] = c;
-  ++group_count_;
-  return c;
+  return scratch_->groups.get(active, [&](Mask a) { return t_.spec.graph.group_index(a); });
 }
 
 // The defender's free moves, exactly as JamGame::defender_moves lists them: the subsets of
@@ -709,8 +742,8 @@ void Search::see(const Node& nd, Child& c, double* next) {
 
 // A leaf of the last stage is worth its stage payoff (the value of an empty game is 0).
 double Search::leaf_value(const Node& nd, Mask active) {
-  return leaves_.get(active,
-                     [&](Mask a) { return stage_payoff(nd.x, a, leaf_state_.data()) + 0.0; });
+  return scratch_->leaves.get(
+      active, [&](Mask a) { return stage_payoff(nd.x, a, scratch_->leaf_state.data()) + 0.0; });
 }
 
 // Searches a child until w < r.low or w > r.high is known, or w itself.
@@ -812,7 +845,7 @@ void Search::search_batch(const Node& nd, std::vector<Request>& batch) {
   std::vector<std::uint32_t>& order = frame(nd.depth).claim_order;
   order.resize(count);
   {
-    std::vector<double>& size = claim_size_;
+    std::vector<double>& size = scratch_->claim_size;
     size.resize(count);
     for (std::size_t i = 0; i < count; ++i) {
       const Request& r = batch[i];
@@ -966,7 +999,7 @@ Result Search::solve_last(const Node& nd, Frame& f, bool attacker_chooses,
                           double hi) {
   const double hi_a = hi < kInf ? above(hi) : kInf;
   double alpha = -kInf;
-  leaves_.reset();
+  scratch_->leaves.reset();
   // Values one attack into a: exact (tie rules applied), or at_most a bound below `floor`.
   // Replies are valued largest mask first, as the general search tries them: the strongest
   // recovery is the likeliest to prove an attack out.
@@ -1296,7 +1329,7 @@ Plan RollingHorizonPlanner::plan(const Snapshot& snapshot, int steps) const {
   const std::shared_ptr<const MoveTable> moves =
       moves_->get(snapshot.spec, JamGame::attacker_budget(snapshot));
   const JamGame game(snapshot, moves->moves);
-  Shared shared(game, *moves, snapshot.x.cols(), options_, threads_.get());
+  Shared shared(game, *moves, snapshot.x.cols(), options_, threads_.get(), snapshot.spec);
   // One frame per stage of the window, twice over for the continuation games, plus the leaves.
   const int max_depth = 2 * static_cast<int>(game.window_end() - game.root() + 2) + 2;
   Search search(shared, max_depth);

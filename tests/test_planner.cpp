@@ -6,6 +6,8 @@
 //   both down            -> [1, 2, 4],          z = 14
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include "players/jam_game.hpp"
 #include "players/rolling_horizon.hpp"
 #include "support/snapshots.hpp"
@@ -191,6 +193,63 @@ TEST(PlannerReuse, APlannerReusedAcrossBudgetsAndScenariosPlansAsFreshOnes) {
         ++compared;
       }
   EXPECT_EQ(compared, 32);
+}
+
+// A plan made on a thread of its own, whose kept scratch (frames, the c of active sets) is new.
+Plan plan_on_fresh_thread(const Snapshot& s) {
+  Plan p;
+  std::thread([&] { p = RollingHorizonPlanner().plan(s, 1); }).join();
+  return p;
+}
+
+TEST(PlannerReuse, ScratchKeptAcrossDecisionsNeverCarriesOneScenariosValuesToAnother) {
+  // The planning thread keeps the c of every active set it met while the scenario stays the same.
+  // A path and a triangle beside a lone agent give some active sets different c (with every edge
+  // active the path is one group, the triangle and the lone agent two), and b = 0.5 puts c in the
+  // payoff, so a cache kept across scenarios changes values; a fresh thread has nothing kept.
+  GameSetup g;
+  g.attacker = {2, 1, 3, 1};
+  g.defender = {1, 1, 2, 1};
+  g.b = 0.5;
+  const auto path = make_game(g, Graph(4, {{0, 1}, {1, 2}, {2, 3}}, {0.3, 0.3, 0.3}));
+  const auto triangle = make_game(g, Graph(4, {{0, 1}, {1, 2}, {0, 2}}, {0.3, 0.3, 0.3}));
+  const RollingHorizonPlanner reused;
+  int compared = 0;
+  for (int round = 0; round < 2; ++round)
+    for (const auto& spec : {path, triangle, path})
+      for (const Role who : {Role::attacker, Role::defender}) {
+        const Snapshot s = make_snapshot(spec, who, 2, {1, 2, 4, 8}, 0.5, 0.0, testing::normal(0));
+        const Plan got = reused.plan(s, 1);
+        const Plan fresh = plan_on_fresh_thread(s);
+        EXPECT_EQ(got.actions, fresh.actions);
+        EXPECT_EQ(got.expected_opponent, fresh.expected_opponent);
+        EXPECT_EQ(got.value, fresh.value);
+        EXPECT_EQ(got.nodes, fresh.nodes);
+        ++compared;
+      }
+  EXPECT_EQ(compared, 12);
+}
+
+TEST(PlannerReuse, EveryActiveSetOfSixtyFourEdgesHasItsGroupIndex) {
+  // With 64 edges every mask is an active set, all-ones included: no mask can mark an empty slot
+  // of the planner's c cache. The defender facing no attack keeps all 64 edges active; two paths
+  // of 32 edges make c nonzero then, so a c read from an empty slot (0) would show.
+  std::vector<Edge> edges;
+  std::vector<double> x;
+  for (int i = 0; i < 32; ++i) edges.push_back({i, i + 1});
+  for (int i = 33; i < 65; ++i) edges.push_back({i, i + 1});
+  for (int i = 0; i < 66; ++i) x.push_back(i % 3);
+  GameSetup g;
+  g.b = 0.5;
+  g.attacker.period = std::nullopt;
+  const auto spec = make_game(g, Graph(66, edges, std::vector<double>(64, 0.2)));
+  const Snapshot s = make_snapshot(spec, Role::defender, 0, x, 0, 0, Action{});
+  State next;
+  const StageOutcome rules = JamGame(s).stage(s.x, Action{}, 0, next);
+  ASSERT_EQ(rules.active, ~Mask{0});
+  ASSERT_NE(rules.c, 0.0);
+  const Plan p = decide(s);
+  EXPECT_EQ(p.value, -rules.attacker_payoff);
 }
 
 TEST(JamGameRules, NodeModeMovesAreNodePairsWithTheirEdges) {
