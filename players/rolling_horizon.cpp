@@ -804,17 +804,20 @@ struct Region {
 
 void Search::search_batch(const Node& nd, std::vector<Request>& batch) {
   const std::size_t count = batch.size();
-  // Parallel at depths 1 and 2 only, where the children have subtrees: a root round holds few
-  // children of very different sizes (an attacker that saves its energy has a far larger
-  // subtree than one that spends it), while a depth-1 or depth-2 round holds many. A round of
-  // last-stage children too small to repay waking a thread (count x attacks below
-  // parallel_min_work) stays on this one; children with stages below them always repay it (on
+  // Parallel at depths 1 and 2, where a round holds many children, and at the root when its
+  // children have at most one stage below them. A root round with deeper children holds few of
+  // very different sizes (an attacker that saves its energy has a far larger subtree than one
+  // that spends it): sharing it would make the depth-1 rounds below it serial, and random
+  // m = 12, h = 4 lost 1.78x -> 1.61x (B = 2) and 1.99x -> 1.69x (B = 3) that way. At h = 3 the
+  // root round is the only one whose children have subtrees, and sharing it took the m = 15
+  // attacker decision from 1.14x to 1.77x. A round of last-stage children too small to repay
+  // waking a thread stays on this one; children with stages below them always repay it (on
   // random m = 12, h = 4, B = 2 such rounds held a third of the two-thread time, serial).
   // The cost of a last-stage child depends on how soon its attacks are bounded out, which no
   // count predicts (16 children took 75 us in one tree and 350 us in another), so the planner
   // times its rounds: rounds under about 100 us gained nothing from a second thread here.
   const bool eligible = !helpers_.empty() && !in_parallel_ && nd.t < nd.end && count >= 2 &&
-                        (nd.depth == 1 || nd.depth == 2);
+                        (nd.depth == 1 || nd.depth == 2 || (nd.depth == 0 && nd.end - nd.t <= 2));
   const bool leaves = nd.t + 1 == nd.end;
   bool parallel = eligible && !leaves;
   std::atomic<double>* child_ns = eligible && leaves ? &s_.workers->child_ns : nullptr;

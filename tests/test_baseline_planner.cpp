@@ -257,17 +257,25 @@ TEST(BaselinePlanner, RoundsGoParallelByTheirPredictedTime) {
   };
   const Plan one = RollingHorizonPlanner{}.plan(
       bench::make_snapshot({bench::Family::random, 10, 3, 3, 2, Role::attacker}), 1);
-  // h = 3: every eligible round holds last-stage children. Once a round is timed, a threshold
-  // of 0 sends all of them to both threads, an unreachable one none.
+  // h = 3: the root's rounds (after its first attack) have children with one stage below them,
+  // and are shared whatever the thresholds. Rounds below a shared round stay on its thread, so
+  // the rounds the thresholds decide are those of last-stage children under the root's first
+  // attack: once a round is timed, a threshold of 0 sends all of them to both threads, an
+  // unreachable one none.
   const Plan all = plan_with(0.0, 2048, 3);
   const Plan none = plan_with(1e300, 2048, 3);
-  EXPECT_GT(all.parallel_rounds, 10u);
-  EXPECT_EQ(none.parallel_rounds, 0u);
-  for (const Plan* p : {&all, &none}) {
+  const Plan root_only = plan_with(1e300, ~std::size_t{0}, 3);
+  EXPECT_GT(root_only.parallel_rounds, 0u);
+  EXPECT_EQ(none.parallel_rounds, root_only.parallel_rounds);
+  EXPECT_GT(all.parallel_rounds, none.parallel_rounds);
+  for (const Plan* p : {&all, &none, &root_only}) {
     EXPECT_EQ(p->actions, one.actions);
     EXPECT_EQ(p->value, one.value);
     EXPECT_EQ(p->nodes, one.nodes);
   }
+  // h = 2: the root round holds last-stage children, and goes by the thresholds alone.
+  EXPECT_EQ(plan_with(1e300, ~std::size_t{0}, 2).parallel_rounds, 0u);
+  EXPECT_GT(plan_with(0.0, 2048, 2).parallel_rounds, 0u);
   // h = 4: depth-1 rounds hold children with subtrees, parallel whatever the thresholds.
   EXPECT_GT(plan_with(1e300, ~std::size_t{0}, 4).parallel_rounds, 0u);
 }
