@@ -364,6 +364,10 @@ class LeafValues {
 
 // One attacker move of a node and what its defender reply has been found to be worth.
 struct AttackState {
+  // Built in place: a default-built state filled in and copied cost a zeroing `rep stos`, 5% of
+  // a small decision's time.
+  AttackState(const AttackerMove* m, std::uint32_t i, const MoveLinks& l)
+      : move(m), index(i), links(l) {}
   const AttackerMove* move = nullptr;
   std::uint32_t index = 0;  // ascending (mask(S), mask(N)) order, for the tie rules
   MoveLinks links;
@@ -382,12 +386,8 @@ struct AttackState {
 };
 
 // Attack i of the game's move list, before it is searched.
-AttackState attack_state(const Tables& t, std::uint32_t i) {
-  AttackState s;
-  s.move = &t.game.all_attacker_moves()[i];
-  s.index = i;
-  s.links = t.links[i];
-  return s;
+void push_attack_state(std::vector<AttackState>& to, const Tables& t, std::uint32_t i) {
+  to.emplace_back(&t.game.all_attacker_moves()[i], i, t.links[i]);
 }
 
 // The defender's tie rules over n replies, the j-th being reply(j) of a frame's list, worth
@@ -1090,7 +1090,7 @@ Result Search::solve_last(const Node& nd, Frame& f, bool attacker_chooses,
     if (cuts(a)) return cut(a);
     top = std::max(top, a.value);
     if (a.kind == Kind::exact) {
-      f.attacks.push_back(attack_state(t_, *next_attack));
+      push_attack_state(f.attacks, t_, *next_attack);
       settle(f.attacks.back(), a);
     } else if (!(a.value < below(before))) {
       f.bounded.emplace_back(*next_attack, a.value);
@@ -1101,7 +1101,7 @@ Result Search::solve_last(const Node& nd, Frame& f, bool attacker_chooses,
   if (!(top < lo))
     for (const auto& [i, bound] : f.bounded) {
       if (bound < below(alpha)) continue;
-      f.attacks.push_back(attack_state(t_, i));
+      push_attack_state(f.attacks, t_, i);
       settle(f.attacks.back(), {Kind::at_most, bound, 0});
     }
   return conclude(f, nd, attacker_chooses, lo, alpha, top,
@@ -1143,14 +1143,11 @@ Result Search::solve(const double* x, int depth, double spent_a, double spent_d,
     }
   }
   auto next_attack = t_.by_cost.end();
-  auto push_attack = [&] { f.attacks.push_back(attack_state(t_, *next_attack++)); };
+  auto push_attack = [&] { push_attack_state(f.attacks, t_, *next_attack++); };
   if (attacker_chooses) {
     next_attack = t_.first_affordable(spent_a, t);
   } else {
-    AttackState s;
-    s.move = &f.fixed;
-    s.links = MoveLinks::of(t_.spec.link, f.fixed.action);
-    f.attacks.push_back(s);
+    f.attacks.emplace_back(&f.fixed, 0, MoveLinks::of(t_.spec.link, f.fixed.action));
   }
 
   Node nd{};
