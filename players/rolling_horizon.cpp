@@ -304,14 +304,19 @@ class ChildSet {
 };
 
 // The values of one last-stage node's leaves, by active set: a leaf is worth its stage payoff,
-// which depends on the active set alone. Open addressing with stamped slots, so that moving on
-// to the next node costs nothing.
+// which depends on the active set alone. Stamped slots, so that moving on to the next node costs
+// nothing. On up to 10 edges a slot per mask (16 KiB): the lookup is one load, where hashing and
+// probing were on the path to every attack's first bound (the largest share of a small
+// decision's time); on more edges, open addressing.
 class LeafValues {
  public:
-  void reset() {
-    if (slots_.empty()) resize(64);
+  void reset(int edges) {
+    direct_ = edges <= kDirectBits;
+    if (direct_ && table_.empty()) table_.assign(std::size_t{1} << kDirectBits, Direct{});
+    if (!direct_ && slots_.empty()) resize(64);
     if (++stamp_ == 0) {
       std::fill(slots_.begin(), slots_.end(), Slot{});
+      std::fill(table_.begin(), table_.end(), Direct{});
       stamp_ = 1;
     }
     count_ = 0;
@@ -319,6 +324,12 @@ class LeafValues {
   // The value of `active`, computed by `value(active)` the first time it is asked for.
   template <class F>
   double get(Mask active, F&& value) {
+    if (direct_) {
+      Direct& d = table_[static_cast<std::size_t>(active)];
+      if (d.stamp == stamp_) return d.value;
+      d = {value(active), stamp_};
+      return d.value;
+    }
     for (std::size_t i = home(active);; i = (i + 1) & mask_) {
       const Slot& s = slots_[i];
       if (s.stamp != stamp_) break;
@@ -334,6 +345,11 @@ class LeafValues {
   }
 
  private:
+  static constexpr int kDirectBits = 10;
+  struct Direct {
+    double value = 0.0;
+    std::uint32_t stamp = 0;
+  };
   struct Slot {
     Mask active = 0;
     double value = 0.0;
@@ -355,6 +371,8 @@ class LeafValues {
       slots_[i] = s;
     }
   }
+  bool direct_ = false;
+  std::vector<Direct> table_;  // by mask, on up to kDirectBits edges
   std::vector<Slot> slots_;
   std::size_t mask_ = 0;
   int shift_ = 64;
@@ -1002,7 +1020,7 @@ Result Search::solve_last(const Node& nd, Frame& f, bool attacker_chooses,
                           double hi) {
   const double hi_a = hi < kInf ? above(hi) : kInf;
   double alpha = -kInf;
-  scratch_->leaves.reset();
+  scratch_->leaves.reset(t_.spec.graph.edge_count());
   // Values one attack into a: exact (tie rules applied), or at_most a bound below `floor`.
   // Replies are valued largest mask first, as the general search tries them: the strongest
   // recovery is the likeliest to prove an attack out.

@@ -23,7 +23,7 @@ namespace {
 using testing::pick;
 using testing::uniform;
 
-// A connected graph with m edges (2 <= m <= 6) on as few or as many agents as that allows.
+// A connected graph with m edges on as few or as many agents as that allows.
 Graph random_graph(std::mt19937& rng, int m) {
   int max_n = m + 1;
   int min_n = 2;
@@ -51,12 +51,12 @@ Graph random_graph(std::mt19937& rng, int m) {
   return Graph(n, edges, weights);
 }
 
-PlayerSpec random_player(std::mt19937& rng) {
+PlayerSpec random_player(std::mt19937& rng, int max_horizon) {
   PlayerSpec p;
   p.energy = {uniform(rng, 0.5, 3.0), uniform(rng, 0.5, 2.0)};
   if (pick(rng, 0, 3) == 0)
     p.energy = {static_cast<double>(pick(rng, 1, 3)), static_cast<double>(pick(rng, 1, 2))};
-  p.horizon = pick(rng, 1, 3);
+  p.horizon = pick(rng, 1, max_horizon);
   p.schedule = DecisionSchedule::periodic(pick(rng, 1, p.horizon), pick(rng, 0, 2));
   return p;
 }
@@ -84,9 +84,9 @@ struct Decision {
 // A decision of either player at one of its decision steps, with random energies spent so far,
 // random commitments of the opponent from its earlier decisions and, for the defender, a random
 // attacker action of this step.
-Decision random_decision(std::mt19937& rng) {
+Decision random_decision(std::mt19937& rng, int min_m = 2, int max_m = 6, int max_horizon = 3) {
   auto spec = std::make_shared<GameSpec>();
-  const int m = pick(rng, 2, 6);
+  const int m = pick(rng, min_m, max_m);
   spec->graph = random_graph(rng, m);
   spec->link = LinkModel::binary(m);
   spec->a = 1.0;
@@ -95,8 +95,8 @@ Decision random_decision(std::mt19937& rng) {
   spec->cost_normal = 1.0;
   spec->cost_strong = std::vector<double>{1.5, 2.0, 3.0}[static_cast<std::size_t>(pick(rng, 0, 2))];
   spec->cost_recover = pick(rng, 0, 1) == 0 ? 1.0 : uniform(rng, 0.5, 1.5);
-  spec->players[0] = random_player(rng);
-  spec->players[1] = random_player(rng);
+  spec->players[0] = random_player(rng, max_horizon);
+  spec->players[1] = random_player(rng, max_horizon);
 
   Decision d;
   Snapshot& s = d.snapshot;
@@ -201,6 +201,34 @@ TEST(BaselinePlanner, RealPlannerChoosesTheSamePlansOnRandomDecisions) {
   EXPECT_GE(compared, kDecisions * 3 / 4) << "only " << compared << " decisions compared";
   // Both searches add the same doubles in the same order: the values are equal, not just close.
   EXPECT_EQ(bit_equal, compared);
+}
+
+// Graphs of 11 to 16 edges, where the planner keeps last-stage leaf values in a hash table (a
+// table by mask up to 10 edges), at horizon 1 so that the baseline stays small.
+TEST(BaselinePlanner, RealPlannerChoosesTheSamePlansOnElevenToSixteenEdges) {
+  constexpr unsigned kSeed = 20261216;
+  constexpr int kDecisions = 150;
+  std::mt19937 rng(kSeed);
+  const RollingHorizonPlanner planner;
+  const BaselinePlanner baseline(20'000);
+  int compared = 0;
+  for (int i = 0; i < kDecisions; ++i) {
+    const Decision d = random_decision(rng, 11, 16, 1);
+    Plan expected;
+    try {
+      expected = baseline.plan(d.snapshot, d.steps);
+    } catch (const PlannerLimitError&) {
+      continue;
+    }
+    ++compared;
+    const Plan got = planner.plan(d.snapshot, d.steps);
+    const std::string where = "seed " + std::to_string(kSeed) + ", decision " + std::to_string(i);
+    ASSERT_EQ(got.actions, expected.actions)
+        << where << "\nplanner  " << describe(got) << "\nbaseline " << describe(expected);
+    ASSERT_EQ(got.expected_opponent, expected.expected_opponent) << where;
+    ASSERT_EQ(got.value, expected.value) << where;
+  }
+  EXPECT_GE(compared, kDecisions * 3 / 4) << "only " << compared << " decisions compared";
 }
 
 // The benchmark's larger decisions, with the default count threshold: two threads search their
