@@ -40,7 +40,7 @@ Plan follow_equilibrium_path(const JamGame& game, const Snapshot& snapshot, int 
     plan.actions.push_back(own);
     plan.expected_opponent.push_back(other);
     State next;
-    game.stage(x, r.attack, r.recover, next);
+    game.step(x, r.attack, r.recover, next);
     x = std::move(next);
     spent_a += game.attacker_cost(r.attack);
     spent_d += game.defender_cost(r.recover);

@@ -134,6 +134,11 @@ bool JamGame::rich(Role who, Step t, double spent) const {
   return e.rho + kEnergyTolerance >= all && spent + all <= e.supply(t) + kEnergyTolerance;
 }
 
+void JamGame::step(const State& x, const Action& attack, Mask recover, State& next) const {
+  const GameSpec& g = *spec_;
+  consensus_step(g.graph, g.link.active(attack.normal, attack.strong, recover), x, next);
+}
+
 StageOutcome JamGame::stage(const State& x, const Action& attack, Mask recover, State& next) const {
   const GameSpec& g = *spec_;
   StageOutcome out;

@@ -74,6 +74,9 @@ class JamGame {
 
   // The active set and payoff of stage t, and X[t+1] written into `next`.
   StageOutcome stage(const State& x, const Action& attack, Mask recover, State& next) const;
+  // X[t+1] alone, as stage() writes it: without z and c, which a plan's path does not need (c
+  // cost a quarter of a one-node decision).
+  void step(const State& x, const Action& attack, Mask recover, State& next) const;
 
   double attacker_cost(const Action& a) const { return spec_->attacker_cost(a); }
   double defender_cost(Mask recover) const { return spec_->cost_recover * popcount(recover); }

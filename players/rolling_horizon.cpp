@@ -148,16 +148,17 @@ std::uint64_t bits(double v) {
   return std::bit_cast<std::uint64_t>(v + 0.0);
 }
 
-// The rules of one decision in the flat form the hot loop wants, copied once per plan().
+// The rules of one decision in the flat form the hot loop wants, gathered once per plan().
 struct Tables {
   Tables(const JamGame& g, const MoveTable& moves, Eigen::Index dims)
-      : game(g), spec(g.spec()), d(dims), links(moves.links), by_cost(moves.by_cost) {
+      : game(g),
+        spec(g.spec()),
+        d(dims),
+        edges(spec.graph.edges()),
+        weight(spec.graph.weights()),
+        links(moves.links),
+        by_cost(moves.by_cost) {
     n = spec.graph.agents();
-    for (const Edge& e : spec.graph.edges()) {
-      edge_u.push_back(e.u);
-      edge_v.push_back(e.v);
-    }
-    weight = spec.graph.weights();
     // c only enters the payoff through b c; with b = 0 (and a not -0.0) it cannot change a bit.
     needs_group_index = spec.b != 0.0 || std::signbit(spec.a);
     prune = spec.a >= 0.0 && spec.b >= 0.0 && std::isfinite(spec.a) && std::isfinite(spec.b);
@@ -166,9 +167,8 @@ struct Tables {
   const GameSpec& spec;
   Eigen::Index d;
   int n = 0;
-  std::vector<int> edge_u;
-  std::vector<int> edge_v;
-  std::vector<double> weight;
+  const std::vector<Edge>& edges;  // the graph's own: copies cost three mallocs a plan
+  const std::vector<double>& weight;
   const std::vector<MoveLinks>& links;        // per move of game.all_attacker_moves()
   const std::vector<std::uint32_t>& by_cost;  // move indices, dearest first, larger masks first
   bool needs_group_index = true;
@@ -740,8 +740,8 @@ double Search::stage_payoff(const double* x, Mask active, double* next) {
     double* nc = next + static_cast<std::size_t>(col) * rows;
     for_each_bit(active, [&](int e) {
       const auto ei = static_cast<std::size_t>(e);
-      const auto u = static_cast<std::size_t>(t_.edge_u[ei]);
-      const auto v = static_cast<std::size_t>(t_.edge_v[ei]);
+      const auto u = static_cast<std::size_t>(t_.edges[ei].u);
+      const auto v = static_cast<std::size_t>(t_.edges[ei].v);
       const double a = t_.weight[ei];
       const double diff = xc[v] - xc[u];
       nc[u] += a * diff;
