@@ -83,7 +83,11 @@ def main():
     context, decisions = medians(args.decisions)
     commit = subprocess.run(["git", "-C", args.root, "rev-parse", "--short", "HEAD"], capture_output=True,
                             text=True).stdout.strip()
-    print(f"Machine: {machine(context)}; commit {commit or '?'} (plus the working tree).\n")
+    # Say so only when the binaries were built from something other than the commit.
+    dirty = subprocess.run(["git", "-C", args.root, "status", "--porcelain", "--untracked-files=no"],
+                           capture_output=True, text=True).stdout.strip()
+    print(f"Machine: {machine(context)}; commit {commit or '?'}"
+          f"{' (plus uncommitted changes)' if dirty else ''}.\n")
     _, runs = medians(args.runs)
     one, two = (runs.pop(f"capacity/threads={t}", None) for t in (1, 2))
     if one and two:
