@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -150,6 +151,35 @@ std::string describe(const Plan& p) {
   return out;
 }
 
+// One decision planned by both, and where it came from.
+struct BothPlans {
+  Plan got;
+  Plan expected;
+  std::string where;
+};
+
+// Both plans of d, or nullopt when the baseline's tree is over its node cap.
+std::optional<BothPlans> plan_both(const RollingHorizonPlanner& planner,
+                                   const BaselinePlanner& baseline, const Decision& d,
+                                   unsigned seed, int i) {
+  BothPlans out;
+  try {
+    out.expected = baseline.plan(d.snapshot, d.steps);
+  } catch (const PlannerLimitError&) {
+    return std::nullopt;
+  }
+  out.got = planner.plan(d.snapshot, d.steps);
+  out.where = "seed " + std::to_string(seed) + ", decision " + std::to_string(i);
+  return out;
+}
+
+// The planner's moves equal the baseline's (use under ASSERT_NO_FATAL_FAILURE).
+void same_moves(const BothPlans& p) {
+  ASSERT_EQ(p.got.actions, p.expected.actions)
+      << p.where << "\nplanner  " << describe(p.got) << "\nbaseline " << describe(p.expected);
+  ASSERT_EQ(p.got.expected_opponent, p.expected.expected_opponent) << p.where;
+}
+
 TEST(BaselinePlanner, RealPlannerChoosesTheSamePlansOnRandomDecisions) {
   constexpr unsigned kSeed = 20240611;
   constexpr int kDecisions = 2500;
@@ -167,22 +197,16 @@ TEST(BaselinePlanner, RealPlannerChoosesTheSamePlansOnRandomDecisions) {
   std::uint64_t parallel_rounds = 0;
   for (int i = 0; i < kDecisions; ++i) {
     const Decision d = random_decision(rng);
-    Plan expected;
-    try {
-      expected = baseline.plan(d.snapshot, d.steps);
-    } catch (const PlannerLimitError&) {
-      continue;
-    }
+    const std::optional<BothPlans> both = plan_both(planner, baseline, d, kSeed, i);
+    if (!both) continue;
     ++compared;
-    const Plan got = planner.plan(d.snapshot, d.steps);
-    const std::string where = "seed " + std::to_string(kSeed) + ", decision " + std::to_string(i);
-    ASSERT_EQ(got.actions, expected.actions)
-        << where << "\nplanner  " << describe(got) << "\nbaseline " << describe(expected);
-    ASSERT_EQ(got.expected_opponent, expected.expected_opponent) << where;
+    ASSERT_NO_FATAL_FAILURE(same_moves(*both));
+    const Plan& got = both->got;
+    const std::string& where = both->where;
     ASSERT_TRUE(got.has_value);
-    ASSERT_TRUE(ties(got.value, expected.value))
-        << where << ": " << got.value << " vs " << expected.value;
-    if (got.value == expected.value) ++bit_equal;
+    ASSERT_TRUE(ties(got.value, both->expected.value))
+        << where << ": " << got.value << " vs " << both->expected.value;
+    if (got.value == both->expected.value) ++bit_equal;
     if (i % 10 == 0) {
       // More threads change who computes what, never what is computed.
       const Plan par = threaded.plan(d.snapshot, d.steps);
@@ -213,20 +237,12 @@ TEST(BaselinePlanner, RealPlannerChoosesTheSamePlansOnElevenToSixteenEdges) {
   const BaselinePlanner baseline(20'000);
   int compared = 0;
   for (int i = 0; i < kDecisions; ++i) {
-    const Decision d = random_decision(rng, 11, 16, 1);
-    Plan expected;
-    try {
-      expected = baseline.plan(d.snapshot, d.steps);
-    } catch (const PlannerLimitError&) {
-      continue;
-    }
+    const std::optional<BothPlans> both =
+        plan_both(planner, baseline, random_decision(rng, 11, 16, 1), kSeed, i);
+    if (!both) continue;
     ++compared;
-    const Plan got = planner.plan(d.snapshot, d.steps);
-    const std::string where = "seed " + std::to_string(kSeed) + ", decision " + std::to_string(i);
-    ASSERT_EQ(got.actions, expected.actions)
-        << where << "\nplanner  " << describe(got) << "\nbaseline " << describe(expected);
-    ASSERT_EQ(got.expected_opponent, expected.expected_opponent) << where;
-    ASSERT_EQ(got.value, expected.value) << where;
+    ASSERT_NO_FATAL_FAILURE(same_moves(*both));
+    ASSERT_EQ(both->got.value, both->expected.value) << both->where;
   }
   EXPECT_GE(compared, kDecisions * 3 / 4) << "only " << compared << " decisions compared";
 }
