@@ -45,6 +45,8 @@ class JamGame {
   static double attacker_budget(const Snapshot& snapshot);
 
   const GameSpec& spec() const { return *spec_; }
+  // The scenario itself, for caches that must know it is the same one and keep it alive.
+  const std::shared_ptr<const GameSpec>& shared_spec() const { return spec_; }
   Role deciding() const { return who_; }
   Step root() const { return k_; }
   Step window_end() const { return end_; }  // e_p = k + h^p - 1

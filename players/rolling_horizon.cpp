@@ -188,20 +188,18 @@ struct Tables {
 // State shared by every worker of one plan(): the node count and the limit, the thread pool.
 struct Shared {
   Shared(const JamGame& g, const MoveTable& moves, Eigen::Index dims, const PlannerOptions& options,
-         PlannerThreads* w, std::shared_ptr<const GameSpec> scenario)
+         PlannerThreads* w)
       : tables(g, moves, dims),
         limit(options.node_limit),
         parallel_min_work(options.parallel_min_work),
         parallel_min_ns(options.parallel_min_ns),
-        workers(w),
-        spec(std::move(scenario)) {}
+        workers(w) {}
   Tables tables;
   std::uint64_t limit;
   std::size_t parallel_min_work;
   double parallel_min_ns;
   PlannerThreads* workers;
-  std::shared_ptr<const GameSpec> spec;  // the scenario tables.spec belongs to
-  std::uint64_t parallel_rounds = 0;     // written by the planning thread only
+  std::uint64_t parallel_rounds = 0;  // written by the planning thread only
   std::atomic<std::uint64_t> nodes{0};
   std::atomic<bool> failed{false};
 };
@@ -303,12 +301,13 @@ class ChildSet {
   std::size_t mask_ = 0;
 };
 
-// The values of one last-stage node's leaves, by active set: a leaf is worth its stage payoff,
-// which depends on the active set alone. Stamped slots, so that moving on to the next node costs
-// nothing. On up to 10 edges a slot per mask (16 KiB): the lookup is one load, where hashing and
-// probing were on the path to every attack's first bound (the largest share of a small
-// decision's time); on more edges, open addressing.
-class LeafValues {
+// A value per active set, computed the first time it is asked for: the leaves of one last-stage
+// node (a leaf is worth its stage payoff, which depends on the active set alone) and the c of
+// every active set met. Stamped slots, so that starting afresh costs nothing. On up to 10 edges
+// a slot per mask (16 KiB): the lookup is one load, where hashing and probing were on the path
+// to every attack's first bound (the largest share of a small decision's time); on more edges,
+// open addressing.
+class MaskValues {
  public:
   void reset(int edges) {
     direct_ = edges <= kDirectBits;
@@ -321,6 +320,7 @@ class LeafValues {
     }
     count_ = 0;
   }
+  std::size_t size() const { return count_; }
   // The value of `active`, computed by `value(active)` the first time it is asked for.
   template <class F>
   double get(Mask active, F&& value) {
@@ -328,6 +328,7 @@ class LeafValues {
       Direct& d = table_[static_cast<std::size_t>(active)];
       if (d.stamp == stamp_) return d.value;
       d = {value(active), stamp_};
+      ++count_;
       return d.value;
     }
     for (std::size_t i = home(active);; i = (i + 1) & mask_) {
@@ -458,58 +459,21 @@ struct Frame {
 class GroupIndexCache {
  public:
   // Keeps what is cached when `spec` is the scenario it was computed for; holding the pointer
-  // keeps that scenario alive, so a new one can never reuse its address.
+  // keeps that scenario alive, so a new one can never reuse its address. A long run on a large
+  // graph starts afresh past 2^18 entries rather than growing without end.
   void use(const std::shared_ptr<const GameSpec>& spec) {
-    if (spec == spec_ && count_ < kMaxEntries) return;
+    if (spec == spec_ && values_.size() < (std::size_t{1} << 18)) return;
     spec_ = spec;
-    slots_.assign(1024, Slot{});
-    count_ = 0;
+    values_.reset(spec->graph.edge_count());
   }
   template <class F>
   double get(Mask active, F&& compute) {
-    std::size_t i = home(active, slots_.size() - 1);
-    for (;; i = (i + 1) & (slots_.size() - 1)) {
-      if (!slots_[i].used) break;
-      if (slots_[i].active == active) return slots_[i].value;
-    }
-    const double c = compute(active);
-    if (2 * (count_ + 1) > slots_.size()) {
-      grow();
-      i = home(active, slots_.size() - 1);
-      while (slots_[i].used) i = (i + 1) & (slots_.size() - 1);
-    }
-    slots_[i] = {active, c, true};
-    ++count_;
-    return c;
+    return values_.get(active, std::forward<F>(compute));
   }
 
  private:
-  // A flag, not a reserved key: with 64 edges every mask is an active set.
-  struct Slot {
-    Mask active = 0;
-    double value = 0.0;
-    bool used = false;
-  };
-  // At most 2^19 slots (12 MiB): a long run on a large graph starts afresh rather than growing
-  // without end.
-  static constexpr std::size_t kMaxEntries = std::size_t{1} << 18;
-  static std::size_t home(Mask key, std::size_t mask) {
-    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 20) & mask;
-  }
-  void grow() {
-    std::vector<Slot> old(slots_.size() * 2);
-    old.swap(slots_);
-    const std::size_t mask = slots_.size() - 1;
-    for (const Slot& s : old) {
-      if (!s.used) continue;
-      std::size_t k = home(s.active, mask);
-      while (slots_[k].used) k = (k + 1) & mask;
-      slots_[k] = s;
-    }
-  }
   std::shared_ptr<const GameSpec> spec_;
-  std::vector<Slot> slots_;
-  std::size_t count_ = 0;
+  MaskValues values_;
 };
 
 // What a Search keeps from one plan() to the next on the same thread: its frames (megabytes on
@@ -519,7 +483,7 @@ class GroupIndexCache {
 struct Scratch {
   std::vector<std::unique_ptr<Frame>> frames;
   GroupIndexCache groups;
-  LeafValues leaves;               // of the node solve_last is valuing
+  MaskValues leaves;               // of the node solve_last is valuing
   std::vector<double> leaf_state;  // a leaf's X[t+1], never read
   std::vector<double> claim_size;  // of search_batch
 };
@@ -552,7 +516,7 @@ class Search {
     auto& frames = scratch_->frames;
     while (frames.size() < static_cast<std::size_t>(max_depth))
       frames.push_back(std::make_unique<Frame>());
-    scratch_->groups.use(shared.spec);
+    scratch_->groups.use(t_.game.shared_spec());
   }
   Search(const Search&) = delete;
   Search& operator=(const Search&) = delete;
@@ -630,47 +594,14 @@ double Search::group_index(Mask active) {
   return scratch_->groups.get(active, [&](Mask a) { return t_.spec.graph.group_index(a); });
 }
 
-// The defender's free moves, exactly as JamGame::defender_moves lists them: the subsets of
-// `down` it can afford, ascending; the empty move when it can afford nothing.
-// Every submask of `down` is visited only when the budget allows them all or when it is the
-// general case: a defender that can afford one recovery against a jam of k edges would otherwise
-// walk 2^k submasks to keep k + 1 of them (a third of a 10-agent run's time).
-void Search::list_replies(Frame& f, const MoveLinks& links, int fit) const {
-  const Mask down = links.down;
-  if (fit == 0) {  // nothing affordable, or nothing but the empty move
-    add_reply(f, 0, 0);
-    return;
-  }
-  if (fit == 1) {
-    // The single edges, ascending after the empty move: the same order as the submasks.
-    add_reply(f, 0, 0);
-    for_each_bit(down, [&](int e) { add_reply(f, bit(e), 1); });
-    return;
-  }
-  // The i-th submask in ascending order has as many bits as i: below 2^8 submasks a table
-  // counts them, where the target's popcount is a dozen instructions (see agents/mask.hpp).
-  Mask r = 0;
-  if (links.down_count <= 8) {
-    std::size_t i = 0;
-    do {
-      const int k = kSmallCounts[i++];
-      if (k <= fit) add_reply(f, r, k);
-      r = (r - down) & down;  // next submask, ascending
-    } while (r != 0);
-    return;
-  }
-  do {
-    const int k = popcount(r);
-    if (k <= fit) add_reply(f, r, k);
-    r = (r - down) & down;
-  } while (r != 0);
-}
-
-// The replies list_replies() lists, in the opposite order (largest mask first), passed to
-// visit(r, count) until it returns false.
+// The defender's free moves, exactly as JamGame::defender_moves lists them but largest mask
+// first: the subsets of `down` it can afford; the empty move when it can afford nothing. Each is
+// passed to visit(r, count) until visit returns false. Every submask of `down` is walked only in
+// the general case: a defender that can afford one recovery against a jam of k edges would
+// otherwise walk 2^k submasks to keep k + 1 of them (a third of a 10-agent run's time).
 template <class Visit>
 void for_each_reply_down(const MoveLinks& links, int fit, Visit&& visit) {
-  if (fit == 0) {
+  if (fit == 0) {  // nothing affordable, or nothing but the empty move
     visit(Mask{0}, 0);
     return;
   }
@@ -684,7 +615,8 @@ void for_each_reply_down(const MoveLinks& links, int fit, Visit&& visit) {
     visit(Mask{0}, 0);
     return;
   }
-  // Submasks descending; the i-th in ascending order has as many bits as i.
+  // Submasks descending. The i-th in ascending order has as many bits as i: below 2^8 submasks a
+  // table counts them, where the target's popcount is a dozen instructions (agents/mask.hpp).
   const bool small = links.down_count <= 8;
   std::size_t i = small ? (std::size_t{1} << links.down_count) - 1 : 0;
   for (Mask r = down;; r = (r - 1) & down, --i) {
@@ -692,6 +624,16 @@ void for_each_reply_down(const MoveLinks& links, int fit, Visit&& visit) {
     if (k <= fit && !visit(r, k)) return;
     if (r == 0) return;
   }
+}
+
+// The same replies appended to f.replies in JamGame::defender_moves' ascending order.
+void Search::list_replies(Frame& f, const MoveLinks& links, int fit) const {
+  const auto first = static_cast<std::ptrdiff_t>(f.replies.size());
+  for_each_reply_down(links, fit, [&](Mask r, int count) {
+    add_reply(f, r, count);
+    return true;
+  });
+  std::reverse(f.replies.begin() + first, f.replies.end());
 }
 
 // The first reply for_each_reply_down() visits: the largest, `down`'s `fit` highest edges.
@@ -1347,7 +1289,7 @@ Plan RollingHorizonPlanner::plan(const Snapshot& snapshot, int steps) const {
   const std::shared_ptr<const MoveTable> moves =
       moves_->get(snapshot.spec, JamGame::attacker_budget(snapshot));
   const JamGame game(snapshot, moves->moves);
-  Shared shared(game, *moves, snapshot.x.cols(), options_, threads_.get(), snapshot.spec);
+  Shared shared(game, *moves, snapshot.x.cols(), options_, threads_.get());
   // One frame per stage of the window, twice over for the continuation games, plus the leaves.
   const int max_depth = 2 * static_cast<int>(game.window_end() - game.root() + 2) + 2;
   Search search(shared, max_depth);
