@@ -162,6 +162,7 @@ struct Tables {
     // c only enters the payoff through b c; with b = 0 (and a not -0.0) it cannot change a bit.
     needs_group_index = spec.b != 0.0 || std::signbit(spec.a);
     prune = spec.a >= 0.0 && spec.b >= 0.0 && std::isfinite(spec.a) && std::isfinite(spec.b);
+    zero_at_consensus = prune && !needs_group_index;
   }
   const JamGame& game;
   const GameSpec& spec;
@@ -173,6 +174,9 @@ struct Tables {
   const std::vector<std::uint32_t>& by_cost;  // move indices, dearest first, larger masks first
   bool needs_group_index = true;
   bool prune = true;  // values are never negative, so the margins above hold
+  // With b = 0 and a finite a >= 0, a state whose agents agree exactly is worth exactly +0: every
+  // update keeps it (x_i + a_e (x_j - x_i) = x_i), so every later z is 0 and every payoff a 0.
+  bool zero_at_consensus = false;
 
   // The attacks affordable at stage t after `spent`: by_cost is dearest first, so they are the
   // suffix of it that starts here.
@@ -671,6 +675,18 @@ Mask largest_reply(const MoveLinks& links, int fit) {
   return z;
 }
 
+// Every agent's state equal, column by column, and finite (inf - inf would make z a NaN).
+bool at_consensus(const double* x, int n, Eigen::Index d) {
+  const auto rows = static_cast<std::size_t>(n);
+  for (Eigen::Index col = 0; col < d; ++col) {
+    const double* xc = x + static_cast<std::size_t>(col) * rows;
+    if (!std::isfinite(xc[0])) return false;
+    for (std::size_t i = 1; i < rows; ++i)
+      if (xc[i] != xc[0]) return false;
+  }
+  return true;
+}
+
 // X[t+1] = (I - L_a(E_t)) X[t], z and the stage payoff, in consensus_step's and disagreement's
 // own order of operations, so that every value is the same double the rules compute.
 double Search::stage_payoff(const double* x, Mask active, double* next) {
@@ -714,9 +730,13 @@ void Search::search_child(const Node& nd, const Request& r) {
   const bool own = r.other ? false : nd.own;
   if (!c.seen) {
     see(nd, c, state);
-    if (nd.t + 1 > end) {
+    // The value of an empty game is 0, and so is that of a game from an exact consensus when
+    // only z pays: the search would value every move of the subtree at +0 and return +0. In a
+    // complete graph with weights 1/n the agents agree after one step with every edge up, and
+    // such subtrees were 95% of the last-stage nodes of the four-agent benchmark decisions.
+    if (nd.t + 1 > end || (t_.zero_at_consensus && at_consensus(state, t_.n, t_.d))) {
       c.exact = true;
-      c.w = c.payoff + 0.0;  // the value of an empty game is 0
+      c.w = c.payoff + 0.0;
       return;
     }
   }

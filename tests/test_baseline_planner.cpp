@@ -247,6 +247,71 @@ TEST(BaselinePlanner, RealPlannerChoosesTheSamePlansOnElevenToSixteenEdges) {
   EXPECT_GE(compared, kDecisions * 3 / 4) << "only " << compared << " decisions compared";
 }
 
+// A state whose agents agree exactly stays so, and when only z pays (b = 0) every move from it is
+// worth exactly 0: the planner values such subtrees without searching them, the baseline by
+// enumeration. Random decisions from an exact consensus, with b = 0 and b = 0.5, must plan alike,
+// and with b = 0 the planner must search no node below the root of each committed step (the
+// root, and the opponent's game from it).
+TEST(BaselinePlanner, RealPlannerChoosesTheSamePlansFromAnExactConsensus) {
+  constexpr unsigned kSeed = 20261217;
+  constexpr int kDecisions = 250;
+  std::mt19937 rng(kSeed);
+  const RollingHorizonPlanner planner;
+  const BaselinePlanner baseline(5'000);
+  int compared = 0;
+  int shortcut = 0;
+  for (int i = 0; i < kDecisions; ++i) {
+    Decision d = random_decision(rng);
+    auto spec = std::make_shared<GameSpec>(*d.snapshot.spec);
+    spec->b = i % 2 == 0 ? 0.0 : 0.5;
+    d.snapshot.spec = spec;
+    const double agreed = pick(rng, 0, 1) == 0 ? pick(rng, 0, 8) : uniform(rng, 0.0, 8.0);
+    d.snapshot.x.setConstant(agreed);
+    const std::optional<BothPlans> both = plan_both(planner, baseline, d, kSeed, i);
+    if (!both) continue;
+    ++compared;
+    ASSERT_NO_FATAL_FAILURE(same_moves(*both));
+    ASSERT_EQ(both->got.value, both->expected.value) << both->where;
+    if (spec->b == 0.0) {
+      ASSERT_EQ(both->got.value, 0.0) << both->where;
+      EXPECT_LE(both->got.nodes, 2u * static_cast<unsigned>(d.steps)) << both->where;
+      ++shortcut;
+    }
+  }
+  EXPECT_GE(compared, kDecisions * 3 / 4) << "only " << compared << " decisions compared";
+  EXPECT_GE(shortcut, compared / 3);
+}
+
+// The benchmark's complete graphs have weights 1/n: with every edge up the agents agree after one
+// step, so most subtrees below the root start from an exact consensus (four agents with states
+// in quarters agree exactly). With b = 0.5 the group index still pays there, and nothing may be
+// skipped.
+TEST(BaselinePlanner, RealPlannerChoosesTheSamePlansOnCompleteGraphsThatAgreeInOneStep) {
+  const RollingHorizonPlanner planner;
+  const BaselinePlanner baseline(50'000);
+  int compared = 0;
+  for (const int m : {3, 6})
+    for (const Role who : {Role::attacker, Role::defender})
+      for (const int budget : {1, 2})
+        for (const double b : {0.0, 0.5}) {
+          bench::DecisionCase c;
+          c.family = bench::Family::complete;
+          c.m = m;
+          c.horizon = c.opponent_horizon = 3;
+          c.budget = budget;
+          c.who = who;
+          Decision d{bench::make_snapshot(c), 1};
+          auto spec = std::make_shared<GameSpec>(*d.snapshot.spec);
+          spec->b = b;
+          d.snapshot.spec = spec;
+          const std::optional<BothPlans> both = plan_both(planner, baseline, d, 0, compared);
+          ASSERT_TRUE(both) << c.name();
+          ++compared;
+          ASSERT_NO_FATAL_FAILURE(same_moves(*both)) << c.name() << " b=" << b;
+          ASSERT_EQ(both->got.value, both->expected.value) << c.name() << " b=" << b;
+        }
+}
+
 // The benchmark's larger decisions, with the default count threshold: two threads search their
 // rounds in parallel (largest children first) and must find exactly what one thread finds. The
 // time threshold is 0, so that which rounds go parallel does not depend on the machine's speed
