@@ -18,6 +18,7 @@
 #include <optional>
 #include <vector>
 
+#include "players/disagreement_bound.hpp"
 #include "players/equilibrium_path.hpp"
 #include "players/tie_break.hpp"
 
@@ -163,6 +164,12 @@ struct Tables {
     needs_group_index = spec.b != 0.0 || std::signbit(spec.a);
     prune = spec.a >= 0.0 && spec.b >= 0.0 && std::isfinite(spec.a) && std::isfinite(spec.b);
     zero_at_consensus = prune && !needs_group_index;
+    // X[t+1] = W X[t] with W symmetric, stochastic and of eigenvalues in (-1, 1] when every
+    // weight is positive and every agent's sum is below 1 (the scenario loader's rule).
+    z_never_grows = prune && n > 0;
+    for (const double w : weight) z_never_grows = z_never_grows && w > 0.0 && std::isfinite(w);
+    for (const double sum : spec.graph.weight_sums()) z_never_grows = z_never_grows && sum < 1.0;
+    most_degree = max_degree(n, edges);
   }
   const JamGame& game;
   const GameSpec& spec;
@@ -177,6 +184,10 @@ struct Tables {
   // With b = 0 and a finite a >= 0, a state whose agents agree exactly is worth exactly +0: every
   // update keeps it (x_i + a_e (x_j - x_i) = x_i), so every later z is 0 and every payoff a 0.
   bool zero_at_consensus = false;
+  // z never grows from one stage to the next (docs/performance.md, item 11), so a child's w has
+  // a ceiling before any search: see Search::ceiling().
+  bool z_never_grows = false;
+  int most_degree = 0;
 
   // The attacks affordable at stage t after `spent`: by_cost is dearest first, so they are the
   // suffix of it that starts here.
@@ -583,12 +594,14 @@ class Search {
   void see(const Node& nd, Child& c, double* state);
   double stage_payoff(const double* x, Mask active, double* next);
   double leaf_value(const Node& nd, Mask active);
+  double ceiling(double payoff, double z, const double* x, Step stages) const;
   double group_index(Mask active);
 
   Shared& s_;
   const Tables& t_;
   std::size_t state_size_ = 0;
   std::unique_ptr<Scratch> scratch_;
+  double last_z_ = 0.0;  // z of the last stage_payoff()
   std::uint64_t pending_ = 0;
   bool in_parallel_ = false;
   std::vector<Search*> helpers_;  // other workers' searches, used from depth 0 and 1 only
@@ -707,6 +720,7 @@ double Search::stage_payoff(const double* x, Mask active, double* next) {
     });
   }
   const double z = disagreement_of(next, n, t_.d);
+  last_z_ = z;
   const double cg = t_.needs_group_index ? group_index(active) : 0.0;
   return t_.spec.attacker_payoff(z, cg);
 }
@@ -714,6 +728,23 @@ double Search::stage_payoff(const double* x, Mask active, double* next) {
 void Search::see(const Node& nd, Child& c, double* next) {
   c.payoff = stage_payoff(nd.x, c.active, next);
   c.seen = true;
+}
+
+// An upper bound on the w = fl(payoff + V) the search would find for a child whose state is x,
+// whose stage payoff and z are `payoff` and `z`, with `stages` stages below it: every later payoff
+// is at most a zmax + b (n^2 - n) (c >= n - n^2), and V the sum of `stages` of them; the last
+// factor covers the rounding of these sums and of this bound. NaN or infinite states give inf.
+double Search::ceiling(double payoff, double z, const double* x, Step stages) const {
+  double m = 0.0;
+  for (std::size_t i = 0; i < state_size_; ++i) {
+    if (!std::isfinite(x[i])) return kInf;
+    m = std::max(m, std::abs(x[i]));
+  }
+  const double n = t_.n;
+  const double zmax =
+      disagreement_ceiling(z, m, t_.n, static_cast<int>(t_.d), t_.most_degree, stages);
+  const double pmax = t_.spec.a * zmax + t_.spec.b * (n * n - n);
+  return (payoff + static_cast<double>(stages) * pmax) * (1.0 + 1e-10);
 }
 
 // A leaf of the last stage is worth its stage payoff (the value of an empty game is 0).
@@ -738,6 +769,10 @@ void Search::search_child(const Node& nd, const Request& r) {
       c.exact = true;
       c.w = c.payoff + 0.0;
       return;
+    }
+    if (t_.z_never_grows) {
+      c.w_min = c.payoff;  // V >= 0, and fl(p + V) >= p
+      c.w_max = ceiling(c.payoff, last_z_, state, end - nd.t);
     }
   }
   if (c.exact || c.w_max < r.low || c.w_min > r.high) return;

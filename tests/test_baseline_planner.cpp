@@ -282,6 +282,40 @@ TEST(BaselinePlanner, RealPlannerChoosesTheSamePlansFromAnExactConsensus) {
   EXPECT_GE(shortcut, compared / 3);
 }
 
+// The planner bounds a child's value before searching it, because z never grows from one stage
+// to the next when every agent's weights sum below 1 (docs/performance.md, item 11). Where they
+// do not (a graph the scenario loader refuses, but the planner may be given), z can grow, and
+// nothing may be bounded so; where the agents nearly agree at a large magnitude, rounding alone
+// moves z, and the bound must allow for it. Both must plan as the baseline does.
+TEST(BaselinePlanner, RealPlannerChoosesTheSamePlansWhereZCanGrowOrRoundingMovesIt) {
+  constexpr unsigned kSeed = 20261218;
+  constexpr int kDecisions = 300;
+  std::mt19937 rng(kSeed);
+  const RollingHorizonPlanner planner;
+  const BaselinePlanner baseline(5'000);
+  int compared = 0;
+  for (int i = 0; i < kDecisions; ++i) {
+    Decision d = random_decision(rng);
+    auto spec = std::make_shared<GameSpec>(*d.snapshot.spec);
+    const int n = spec->graph.agents();
+    if (i % 2 == 0) {
+      std::vector<double> heavy;
+      for (int e = 0; e < spec->graph.edge_count(); ++e) heavy.push_back(uniform(rng, 0.5, 1.5));
+      spec->graph = Graph(n, spec->graph.edges(), heavy);
+    } else {
+      // Differences of a few units in the 30th bit below 2^20: each update rounds them.
+      for (int a = 0; a < n; ++a) d.snapshot.x(a, 0) = 0x1p20 + pick(rng, 0, 8) * 0x1p-33;
+    }
+    d.snapshot.spec = spec;
+    const std::optional<BothPlans> both = plan_both(planner, baseline, d, kSeed, i);
+    if (!both) continue;
+    ++compared;
+    ASSERT_NO_FATAL_FAILURE(same_moves(*both));
+    ASSERT_EQ(both->got.value, both->expected.value) << both->where;
+  }
+  EXPECT_GE(compared, kDecisions * 3 / 4) << "only " << compared << " decisions compared";
+}
+
 // The benchmark's complete graphs have weights 1/n: with every edge up the agents agree after one
 // step, so most subtrees below the root start from an exact consensus (four agents with states
 // in quarters agree exactly). With b = 0.5 the group index still pays there, and nothing may be

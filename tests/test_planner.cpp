@@ -321,20 +321,24 @@ TEST(PlannerLimits, TheNodeLimitRefusesAnOversizedDecision) {
   GameSetup g;
   g.attacker = {4, 4, 3, 1};
   g.defender = {2, 2, 3, 1};
-  PlannerOptions tiny;
-  tiny.node_limit = 10;
   const Snapshot s = make_snapshot(make_game(g), Role::attacker, 0, kX0);
+  const Plan needed = RollingHorizonPlanner().plan(s, 1);
+  ASSERT_GT(needed.nodes, 2u);
+  // One node short of what the decision searches.
+  PlannerOptions tiny;
+  tiny.node_limit = needed.nodes - 1;
+  const std::string limit = "node_limit = " + std::to_string(tiny.node_limit);
   try {
     (void)RollingHorizonPlanner(tiny).plan(s, 1);
     FAIL() << "expected PlannerLimitError";
   } catch (const PlannerLimitError& e) {
-    EXPECT_NE(std::string(e.what()).find("node_limit = 10"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(limit), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("attacker decision at k=0"), std::string::npos)
         << e.what();
   }
-  EXPECT_GT(tree_size_bound(s), 10.0);
-  const Plan p = RollingHorizonPlanner().plan(s, 1);
-  EXPECT_LE(static_cast<double>(p.nodes), tree_size_bound(s));
+  EXPECT_LE(static_cast<double>(needed.nodes), tree_size_bound(s));
+  tiny.node_limit = needed.nodes;
+  EXPECT_EQ(RollingHorizonPlanner(tiny).plan(s, 1).nodes, needed.nodes);
 }
 
 }  // namespace
