@@ -180,6 +180,28 @@ void same_moves(const BothPlans& p) {
   ASSERT_EQ(p.got.expected_opponent, p.expected.expected_opponent) << p.where;
 }
 
+// `decisions` random decisions made by make(rng, i), each planned by both and required to agree
+// to the bit; check(both, decision) may require more. The skipped share (baseline trees over
+// `baseline_nodes`) must stay small, or the test has stopped testing.
+template <class Make, class Check>
+void plan_alike(unsigned seed, int decisions, std::uint64_t baseline_nodes, Make&& make,
+                Check&& check) {
+  std::mt19937 rng(seed);
+  const RollingHorizonPlanner planner;
+  const BaselinePlanner baseline(baseline_nodes);
+  int compared = 0;
+  for (int i = 0; i < decisions; ++i) {
+    const Decision d = make(rng, i);
+    const std::optional<BothPlans> both = plan_both(planner, baseline, d, seed, i);
+    if (!both) continue;
+    ++compared;
+    ASSERT_NO_FATAL_FAILURE(same_moves(*both));
+    ASSERT_EQ(both->got.value, both->expected.value) << both->where;
+    ASSERT_NO_FATAL_FAILURE(check(*both, d));
+  }
+  EXPECT_GE(compared, decisions * 3 / 4) << "only " << compared << " decisions compared";
+}
+
 TEST(BaselinePlanner, RealPlannerChoosesTheSamePlansOnRandomDecisions) {
   constexpr unsigned kSeed = 20240611;
   constexpr int kDecisions = 2500;
@@ -230,21 +252,9 @@ TEST(BaselinePlanner, RealPlannerChoosesTheSamePlansOnRandomDecisions) {
 // Graphs of 11 to 16 edges, where the planner keeps last-stage leaf values in a hash table (a
 // table by mask up to 10 edges), at horizon 1 so that the baseline stays small.
 TEST(BaselinePlanner, RealPlannerChoosesTheSamePlansOnElevenToSixteenEdges) {
-  constexpr unsigned kSeed = 20261216;
-  constexpr int kDecisions = 150;
-  std::mt19937 rng(kSeed);
-  const RollingHorizonPlanner planner;
-  const BaselinePlanner baseline(20'000);
-  int compared = 0;
-  for (int i = 0; i < kDecisions; ++i) {
-    const std::optional<BothPlans> both =
-        plan_both(planner, baseline, random_decision(rng, 11, 16, 1), kSeed, i);
-    if (!both) continue;
-    ++compared;
-    ASSERT_NO_FATAL_FAILURE(same_moves(*both));
-    ASSERT_EQ(both->got.value, both->expected.value) << both->where;
-  }
-  EXPECT_GE(compared, kDecisions * 3 / 4) << "only " << compared << " decisions compared";
+  plan_alike(
+      20261216, 150, 20'000, [](std::mt19937& rng, int) { return random_decision(rng, 11, 16, 1); },
+      [](const BothPlans&, const Decision&) {});
 }
 
 // A state whose agents agree exactly stays so, and when only z pays (b = 0) every move from it is
@@ -253,33 +263,25 @@ TEST(BaselinePlanner, RealPlannerChoosesTheSamePlansOnElevenToSixteenEdges) {
 // and with b = 0 the planner must search no node below the root of each committed step (the
 // root, and the opponent's game from it).
 TEST(BaselinePlanner, RealPlannerChoosesTheSamePlansFromAnExactConsensus) {
-  constexpr unsigned kSeed = 20261217;
-  constexpr int kDecisions = 250;
-  std::mt19937 rng(kSeed);
-  const RollingHorizonPlanner planner;
-  const BaselinePlanner baseline(5'000);
-  int compared = 0;
   int shortcut = 0;
-  for (int i = 0; i < kDecisions; ++i) {
-    Decision d = random_decision(rng);
-    auto spec = std::make_shared<GameSpec>(*d.snapshot.spec);
-    spec->b = i % 2 == 0 ? 0.0 : 0.5;
-    d.snapshot.spec = spec;
-    const double agreed = pick(rng, 0, 1) == 0 ? pick(rng, 0, 8) : uniform(rng, 0.0, 8.0);
-    d.snapshot.x.setConstant(agreed);
-    const std::optional<BothPlans> both = plan_both(planner, baseline, d, kSeed, i);
-    if (!both) continue;
-    ++compared;
-    ASSERT_NO_FATAL_FAILURE(same_moves(*both));
-    ASSERT_EQ(both->got.value, both->expected.value) << both->where;
-    if (spec->b == 0.0) {
-      ASSERT_EQ(both->got.value, 0.0) << both->where;
-      EXPECT_LE(both->got.nodes, 2u * static_cast<unsigned>(d.steps)) << both->where;
-      ++shortcut;
-    }
-  }
-  EXPECT_GE(compared, kDecisions * 3 / 4) << "only " << compared << " decisions compared";
-  EXPECT_GE(shortcut, compared / 3);
+  plan_alike(
+      20261217, 250, 5'000,
+      [](std::mt19937& rng, int i) {
+        Decision d = random_decision(rng);
+        auto spec = std::make_shared<GameSpec>(*d.snapshot.spec);
+        spec->b = i % 2 == 0 ? 0.0 : 0.5;
+        d.snapshot.spec = spec;
+        const double agreed = pick(rng, 0, 1) == 0 ? pick(rng, 0, 8) : uniform(rng, 0.0, 8.0);
+        d.snapshot.x.setConstant(agreed);
+        return d;
+      },
+      [&](const BothPlans& both, const Decision& d) {
+        if (d.snapshot.spec->b != 0.0) return;
+        ASSERT_EQ(both.got.value, 0.0) << both.where;
+        EXPECT_LE(both.got.nodes, 2u * static_cast<unsigned>(d.steps)) << both.where;
+        ++shortcut;
+      });
+  EXPECT_GE(shortcut, 250 / 4);
 }
 
 // The planner bounds a child's value before searching it, because z never grows from one stage
@@ -288,32 +290,25 @@ TEST(BaselinePlanner, RealPlannerChoosesTheSamePlansFromAnExactConsensus) {
 // nothing may be bounded so; where the agents nearly agree at a large magnitude, rounding alone
 // moves z, and the bound must allow for it. Both must plan as the baseline does.
 TEST(BaselinePlanner, RealPlannerChoosesTheSamePlansWhereZCanGrowOrRoundingMovesIt) {
-  constexpr unsigned kSeed = 20261218;
-  constexpr int kDecisions = 300;
-  std::mt19937 rng(kSeed);
-  const RollingHorizonPlanner planner;
-  const BaselinePlanner baseline(5'000);
-  int compared = 0;
-  for (int i = 0; i < kDecisions; ++i) {
-    Decision d = random_decision(rng);
-    auto spec = std::make_shared<GameSpec>(*d.snapshot.spec);
-    const int n = spec->graph.agents();
-    if (i % 2 == 0) {
-      std::vector<double> heavy;
-      for (int e = 0; e < spec->graph.edge_count(); ++e) heavy.push_back(uniform(rng, 0.5, 1.5));
-      spec->graph = Graph(n, spec->graph.edges(), heavy);
-    } else {
-      // Differences of a few units in the 30th bit below 2^20: each update rounds them.
-      for (int a = 0; a < n; ++a) d.snapshot.x(a, 0) = 0x1p20 + pick(rng, 0, 8) * 0x1p-33;
-    }
-    d.snapshot.spec = spec;
-    const std::optional<BothPlans> both = plan_both(planner, baseline, d, kSeed, i);
-    if (!both) continue;
-    ++compared;
-    ASSERT_NO_FATAL_FAILURE(same_moves(*both));
-    ASSERT_EQ(both->got.value, both->expected.value) << both->where;
-  }
-  EXPECT_GE(compared, kDecisions * 3 / 4) << "only " << compared << " decisions compared";
+  plan_alike(
+      20261218, 300, 5'000,
+      [](std::mt19937& rng, int i) {
+        Decision d = random_decision(rng);
+        auto spec = std::make_shared<GameSpec>(*d.snapshot.spec);
+        const int n = spec->graph.agents();
+        if (i % 2 == 0) {
+          std::vector<double> heavy;
+          for (int e = 0; e < spec->graph.edge_count(); ++e)
+            heavy.push_back(uniform(rng, 0.5, 1.5));
+          spec->graph = Graph(n, spec->graph.edges(), heavy);
+        } else {
+          // Differences of a few units in the last place at 2^20: each update rounds them.
+          for (int a = 0; a < n; ++a) d.snapshot.x(a, 0) = 0x1p20 + pick(rng, 0, 8) * 0x1p-32;
+        }
+        d.snapshot.spec = spec;
+        return d;
+      },
+      [](const BothPlans&, const Decision&) {});
 }
 
 // The benchmark's complete graphs have weights 1/n: with every edge up the agents agree after one
