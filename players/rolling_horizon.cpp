@@ -127,11 +127,13 @@ double above(double beta) {
   return beta * (1.0 + 3e-8);
 }
 
-// The spacing of doubles at the largest of three magnitudes (at least the smallest normal).
+// The spacing of doubles at the largest of three magnitudes (at least the smallest normal). The
+// next double above a positive m is the one whose bits are one more (inf after the largest), as
+// std::nextafter(m, inf) gives it, without a call into libm: 1% of a small decision.
 double ulp_of(double a, double b, double c) {
   const double m =
       std::max({std::abs(a), std::abs(b), std::abs(c), std::numeric_limits<double>::min()});
-  return std::nextafter(m, kInf) - m;
+  return std::bit_cast<double>(std::bit_cast<std::uint64_t>(m) + 1) - m;
 }
 
 // Bits set in each byte value.
@@ -602,6 +604,9 @@ class Search {
   std::size_t state_size_ = 0;
   std::unique_ptr<Scratch> scratch_;
   double last_z_ = 0.0;  // z of the last stage_payoff()
+  // The state scratch_->leaves holds the values of; never valid across plans, whose rules differ.
+  std::vector<double> leaves_x_;
+  bool leaves_valid_ = false;
   std::uint64_t pending_ = 0;
   bool in_parallel_ = false;
   std::vector<Search*> helpers_;  // other workers' searches, used from depth 0 and 1 only
@@ -1017,7 +1022,14 @@ Result Search::solve_last(const Node& nd, Frame& f, bool attacker_chooses,
                           double hi) {
   const double hi_a = hi < kInf ? above(hi) : kInf;
   double alpha = -kInf;
-  scratch_->leaves.reset(t_.spec.graph.edge_count());
+  // A leaf's value is a function of the node's state and the leaf's active set alone, so the
+  // table stays valid while consecutive last-stage nodes have the same state: siblings that
+  // differ only in energy (a quarter of the last-stage nodes of the small defender decisions).
+  if (!leaves_valid_ || std::memcmp(leaves_x_.data(), nd.x, sizeof(double) * state_size_) != 0) {
+    scratch_->leaves.reset(t_.spec.graph.edge_count());
+    leaves_x_.assign(nd.x, nd.x + state_size_);
+    leaves_valid_ = true;
+  }
   // Values one attack into a: exact (tie rules applied), or at_most a bound below `floor`.
   // Replies are valued largest mask first, as the general search tries them: the strongest
   // recovery is the likeliest to prove an attack out.
