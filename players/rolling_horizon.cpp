@@ -593,8 +593,12 @@ class Search {
   Result choose_attack(Frame& f, bool attacker_chooses, const Node& nd) const;
   void search_child(const Node& nd, const Request& r);
   void search_batch(const Node& nd, std::vector<Request>& batch);
-  void see(const Node& nd, Child& c, double* state);
-  double stage_payoff(const double* x, Mask active, double* next);
+  double see(const Node& nd, Child& c, double* state);
+  struct Stage {
+    double payoff;
+    double z;
+  };
+  Stage stage_payoff(const double* x, Mask active, double* next);
   double leaf_value(const Node& nd, Mask active);
   double ceiling(double payoff, double z, const double* x, Step stages) const;
   double group_index(Mask active);
@@ -603,7 +607,6 @@ class Search {
   const Tables& t_;
   std::size_t state_size_ = 0;
   std::unique_ptr<Scratch> scratch_;
-  double last_z_ = 0.0;  // z of the last stage_payoff()
   // The state scratch_->leaves holds the values of; never valid across plans, whose rules differ.
   std::vector<double> leaves_x_;
   bool leaves_valid_ = false;
@@ -707,7 +710,7 @@ bool at_consensus(const double* x, int n, Eigen::Index d) {
 
 // X[t+1] = (I - L_a(E_t)) X[t], z and the stage payoff, in consensus_step's and disagreement's
 // own order of operations, so that every value is the same double the rules compute.
-double Search::stage_payoff(const double* x, Mask active, double* next) {
+Search::Stage Search::stage_payoff(const double* x, Mask active, double* next) {
   const int n = t_.n;
   const auto rows = static_cast<std::size_t>(n);
   std::memcpy(next, x, sizeof(double) * state_size_);
@@ -725,14 +728,16 @@ double Search::stage_payoff(const double* x, Mask active, double* next) {
     });
   }
   const double z = disagreement_of(next, n, t_.d);
-  last_z_ = z;
   const double cg = t_.needs_group_index ? group_index(active) : 0.0;
-  return t_.spec.attacker_payoff(z, cg);
+  return {t_.spec.attacker_payoff(z, cg), z};
 }
 
-void Search::see(const Node& nd, Child& c, double* next) {
-  c.payoff = stage_payoff(nd.x, c.active, next);
+// Writes the child's state and payoff; returns its z.
+double Search::see(const Node& nd, Child& c, double* next) {
+  const Stage s = stage_payoff(nd.x, c.active, next);
+  c.payoff = s.payoff;
   c.seen = true;
+  return s.z;
 }
 
 // An upper bound on the w = fl(payoff + V) the search would find for a child whose state is x,
@@ -754,8 +759,9 @@ double Search::ceiling(double payoff, double z, const double* x, Step stages) co
 
 // A leaf of the last stage is worth its stage payoff (the value of an empty game is 0).
 double Search::leaf_value(const Node& nd, Mask active) {
-  return scratch_->leaves.get(
-      active, [&](Mask a) { return stage_payoff(nd.x, a, scratch_->leaf_state.data()) + 0.0; });
+  return scratch_->leaves.get(active, [&](Mask a) {
+    return stage_payoff(nd.x, a, scratch_->leaf_state.data()).payoff + 0.0;
+  });
 }
 
 // Searches a child until w < r.low or w > r.high is known, or w itself.
@@ -765,7 +771,7 @@ void Search::search_child(const Node& nd, const Request& r) {
   const Step end = r.other ? nd.q_end : nd.end;
   const bool own = r.other ? false : nd.own;
   if (!c.seen) {
-    see(nd, c, state);
+    const double z = see(nd, c, state);
     // The value of an empty game is 0, and so is that of a game from an exact consensus when
     // only z pays: the search would value every move of the subtree at +0 and return +0. In a
     // complete graph with weights 1/n the agents agree after one step with every edge up, and
@@ -777,7 +783,7 @@ void Search::search_child(const Node& nd, const Request& r) {
     }
     if (t_.z_never_grows) {
       c.w_min = c.payoff;  // V >= 0, and fl(p + V) >= p
-      c.w_max = ceiling(c.payoff, last_z_, state, end - nd.t);
+      c.w_max = ceiling(c.payoff, z, state, end - nd.t);
     }
   }
   if (c.exact || c.w_max < r.low || c.w_min > r.high) return;

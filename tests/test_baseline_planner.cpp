@@ -151,6 +151,13 @@ std::string describe(const Plan& p) {
   return out;
 }
 
+// A copy of d's scenario, which d now uses: to change before planning.
+GameSpec& own_spec(Decision& d) {
+  auto spec = std::make_shared<GameSpec>(*d.snapshot.spec);
+  d.snapshot.spec = spec;
+  return *spec;
+}
+
 // One decision planned by both, and where it came from.
 struct BothPlans {
   Plan got;
@@ -268,9 +275,7 @@ TEST(BaselinePlanner, RealPlannerChoosesTheSamePlansFromAnExactConsensus) {
       20261217, 250, 5'000,
       [](std::mt19937& rng, int i) {
         Decision d = random_decision(rng);
-        auto spec = std::make_shared<GameSpec>(*d.snapshot.spec);
-        spec->b = i % 2 == 0 ? 0.0 : 0.5;
-        d.snapshot.spec = spec;
+        own_spec(d).b = i % 2 == 0 ? 0.0 : 0.5;
         const double agreed = pick(rng, 0, 1) == 0 ? pick(rng, 0, 8) : uniform(rng, 0.0, 8.0);
         d.snapshot.x.setConstant(agreed);
         return d;
@@ -294,18 +299,16 @@ TEST(BaselinePlanner, RealPlannerChoosesTheSamePlansWhereZCanGrowOrRoundingMoves
       20261218, 300, 5'000,
       [](std::mt19937& rng, int i) {
         Decision d = random_decision(rng);
-        auto spec = std::make_shared<GameSpec>(*d.snapshot.spec);
-        const int n = spec->graph.agents();
+        GameSpec& spec = own_spec(d);
+        const int n = spec.graph.agents();
         if (i % 2 == 0) {
           std::vector<double> heavy;
-          for (int e = 0; e < spec->graph.edge_count(); ++e)
-            heavy.push_back(uniform(rng, 0.5, 1.5));
-          spec->graph = Graph(n, spec->graph.edges(), heavy);
+          for (int e = 0; e < spec.graph.edge_count(); ++e) heavy.push_back(uniform(rng, 0.5, 1.5));
+          spec.graph = Graph(n, spec.graph.edges(), heavy);
         } else {
           // Differences of a few units in the last place at 2^20: each update rounds them.
           for (int a = 0; a < n; ++a) d.snapshot.x(a, 0) = 0x1p20 + pick(rng, 0, 8) * 0x1p-32;
         }
-        d.snapshot.spec = spec;
         return d;
       },
       [](const BothPlans&, const Decision&) {});
@@ -330,9 +333,7 @@ TEST(BaselinePlanner, RealPlannerChoosesTheSamePlansOnCompleteGraphsThatAgreeInO
           c.budget = budget;
           c.who = who;
           Decision d{bench::make_snapshot(c), 1};
-          auto spec = std::make_shared<GameSpec>(*d.snapshot.spec);
-          spec->b = b;
-          d.snapshot.spec = spec;
+          own_spec(d).b = b;
           const std::optional<BothPlans> both = plan_both(planner, baseline, d, 0, compared);
           ASSERT_TRUE(both) << c.name();
           ++compared;

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
-#include <vector>
 
 #include "agents/consensus.hpp"
 #include "players/disagreement_bound.hpp"
@@ -19,27 +18,12 @@ namespace {
 using testing::pick;
 using testing::uniform;
 
-// A connected graph whose agents' weights sum below 1, as the scenario loader requires.
-Graph random_graph(std::mt19937& rng, int n) {
-  std::vector<Edge> edges;
-  for (int v = 1; v < n; ++v) edges.push_back({pick(rng, 0, v - 1), v});
-  for (int u = 0; u < n; ++u)
-    for (int v = u + 1; v < n; ++v)
-      if (pick(rng, 0, 2) == 0 && std::none_of(edges.begin(), edges.end(),
-                                               [&](const Edge& e) { return e.u == u && e.v == v; }))
-        edges.push_back({u, v});
-  const int most = max_degree(n, edges);
-  std::vector<double> weights;
-  for (std::size_t e = 0; e < edges.size(); ++e) weights.push_back(uniform(rng, 0.01, 0.99 / most));
-  return Graph(n, edges, weights);
-}
-
 TEST(DisagreementCeiling, HoldsAlongRandomRunsAndStaysCloseToZ) {
   std::mt19937 rng(20261219);
   for (int run = 0; run < 3000; ++run) {
     const int n = pick(rng, 2, 8);
     const int d = pick(rng, 1, 2);
-    const Graph g = random_graph(rng, n);
+    const Graph g = testing::random_graph(rng, n, n * (n - 1) / 2);  // weights sum below 1
     State x(n, d);
     const bool near = run % 2 == 0;
     for (int i = 0; i < n; ++i)
