@@ -8,15 +8,18 @@
 // --planner_nodes=N, --threads_everywhere (time 2 threads on small cases too),
 // --parallel_min_work=N (PlannerOptions::parallel_min_work, to tune it), --repeat=N (plan the
 // selected cases N times each, untimed: for callgrind). Benchmark names are
-// decision/<case>/<planner|baseline|planner_t2>.
+// decision/<case>/<planner|baseline|planner_t2|planner_x2>; planner_x2 is two single-thread
+// copies of the decision at once (run_two_copies), where planner_t2 is timed.
 #include <benchmark/benchmark.h>
 
+#include <barrier>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <regex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "bench/baseline_planner.hpp"
@@ -121,6 +124,38 @@ struct Prepared {
 
 int failures = 0;
 
+// Two copies of one single-thread decision at once, each on a thread of its own with a planner
+// of its own: they share nothing but the snapshot, so 2 x planner / planner_x2 is what this
+// machine gives this very work from a second core (shared caches, memory, a host's other
+// guests), which no split of one search over two threads can beat. The threads live for the
+// whole benchmark, so that their scratch frames are faulted in once, as in a run.
+void run_two_copies(benchmark::State& state, const Snapshot& snapshot) {
+  PlannerOptions options;
+  options.node_limit = UINT64_MAX;
+  std::barrier sync(2);
+  bool stop = false;  // written before a barrier phase, read after it
+  std::thread other([&] {
+    const RollingHorizonPlanner own(options);
+    benchmark::DoNotOptimize(own.plan(snapshot, 1).value);
+    for (;;) {
+      sync.arrive_and_wait();  // go (or stop)
+      if (stop) return;
+      benchmark::DoNotOptimize(own.plan(snapshot, 1).value);
+      sync.arrive_and_wait();  // done
+    }
+  });
+  const RollingHorizonPlanner planner(options);
+  benchmark::DoNotOptimize(planner.plan(snapshot, 1).value);
+  for (auto _ : state) {
+    sync.arrive_and_wait();
+    benchmark::DoNotOptimize(planner.plan(snapshot, 1).value);
+    sync.arrive_and_wait();
+  }
+  stop = true;
+  sync.arrive_and_wait();
+  other.join();
+}
+
 void register_case(const Settings& cfg, const DecisionCase& c) {
   const std::string name = "decision/" + c.name();
   const std::regex filter(cfg.filter);
@@ -128,7 +163,8 @@ void register_case(const Settings& cfg, const DecisionCase& c) {
   const bool want_planner = std::regex_search(name + "/planner/real_time", filter);
   const bool want_baseline = std::regex_search(name + "/baseline/real_time", filter);
   const bool want_threads = std::regex_search(name + "/planner_t2/real_time", filter);
-  if (!want_planner && !want_baseline && !want_threads) return;
+  const bool want_copies = std::regex_search(name + "/planner_x2/real_time", filter);
+  if (!want_planner && !want_baseline && !want_threads && !want_copies) return;
 
   auto p = std::make_shared<Prepared>();
   p->c = c;
@@ -200,6 +236,10 @@ void register_case(const Settings& cfg, const DecisionCase& c) {
   if (want_threads && (!cfg.threads_only_large || seconds > 0.02))
     unit(benchmark::RegisterBenchmark((name + "/planner_t2").c_str(),
                                       [run](benchmark::State& s) { run(s, 2, false); }));
+  if (want_copies && (!cfg.threads_only_large || seconds > 0.02))
+    unit(benchmark::RegisterBenchmark((name + "/planner_x2").c_str(), [p](benchmark::State& s) {
+      run_two_copies(s, p->snapshot);
+    }));
 }
 
 // --repeat=N: plan each selected case N times on one thread and time nothing. Under

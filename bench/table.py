@@ -92,7 +92,9 @@ def main():
     one, two = (runs.pop(f"capacity/threads={t}", None) for t in (1, 2))
     if one and two:
         print(f"Parallel capacity: a fixed busy loop ran {one[0] / two[0]:.2f}× as fast on 2 threads as on 1 "
-              "(2.00× when the second core is all there; read the 1→2 threads column against it).\n")
+              "(2.00× when the second core is all there). The `2 copies` column is the same measure for each "
+              "decision itself: two single-thread copies of it at once, 2 × planner / their time; read the "
+              "1→2 threads column against it.\n")
 
     cases = {}
     for name, (secs, b) in decisions.items():
@@ -109,20 +111,24 @@ def main():
 
     cases = collections.OrderedDict((k, cases[k]) for k in sorted(cases, key=order))
     print("Decisions (one exact decision; time per decision, median of 3):\n")
-    print("| case | planner | nodes | nodes/s | baseline | baseline nodes | baseline/planner | 1→2 threads |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|")
+    print("| case | planner | nodes | nodes/s | baseline | baseline nodes | baseline/planner | 1→2 threads "
+          "| 2 copies |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
     for case, kinds in cases.items():
         p = kinds.get("planner")
         bl = kinds.get("baseline")
         t2 = kinds.get("planner_t2")
+        x2 = kinds.get("planner_x2")
         if p is None:
             continue
         nodes = p[1].get("nodes")
         rate = nodes / p[0] if nodes else None
         ratio = f"{bl[0] / p[0]:.0f}×" if bl else "-"
         speed = f"{p[0] / t2[0]:.2f}×" if t2 else "-"
+        # Two single-thread copies at once: the most a second core gives this work, right now.
+        copies = f"{2 * p[0] / x2[0]:.2f}×" if x2 else "-"
         print(f"| {case} | {fmt_time(p[0])} | {fmt_count(nodes)} | {fmt_count(rate)} | "
-              f"{fmt_time(bl[0]) if bl else '-'} | {fmt_count(bl[1].get('nodes')) if bl else '-'} | {ratio} | {speed} |")
+              f"{fmt_time(bl[0]) if bl else '-'} | {fmt_count(bl[1].get('nodes')) if bl else '-'} | {ratio} | {speed} | {copies} |")
 
     runs = collections.OrderedDict(sorted(runs.items()))
     print("\nWhole runs (trace serialised, not written to disk; median of 3):\n")
