@@ -7,11 +7,13 @@
 // Own flags (before Google Benchmark's): --cases=quick|full|target, --baseline_nodes=N,
 // --planner_nodes=N, --threads_everywhere (time 2 threads on small cases too),
 // --parallel_min_work=N (PlannerOptions::parallel_min_work, to tune it), --repeat=N (plan the
-// selected cases N times each, untimed: for callgrind). Benchmark names are
+// selected cases N times each, untimed: for callgrind), --paired=N (N back-to-back rounds of 1
+// thread, 2 threads and two copies per case; prints ratios, see paired_cases). Benchmark names are
 // decision/<case>/<planner|baseline|planner_t2|planner_x2>; planner_x2 is two single-thread
-// copies of the decision at once (run_two_copies), where planner_t2 is timed.
+// copies of the decision at once (TwoCopies), where planner_t2 is timed.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <barrier>
 #include <chrono>
 #include <cmath>
@@ -38,6 +40,7 @@ struct Settings {
   bool threads_only_large = true;
   std::size_t parallel_min_work = PlannerOptions{}.parallel_min_work;
   int repeat = 0;
+  int paired = 0;
 };
 
 std::vector<DecisionCase> case_list(const std::string& which) {
@@ -125,36 +128,53 @@ struct Prepared {
 int failures = 0;
 
 // Two copies of one single-thread decision at once, each on a thread of its own with a planner
-// of its own: they share nothing but the snapshot, so 2 x planner / planner_x2 is what this
+// of its own: they share nothing but the snapshot, so 2 x planner / (their time) is what this
 // machine gives this very work from a second core (shared caches, memory, a host's other
-// guests), which no split of one search over two threads can beat. The threads live for the
-// whole benchmark, so that their scratch frames are faulted in once, as in a run.
-void run_two_copies(benchmark::State& state, const Snapshot& snapshot) {
-  PlannerOptions options;
-  options.node_limit = UINT64_MAX;
-  std::barrier sync(2);
-  bool stop = false;  // written before a barrier phase, read after it
-  std::thread other([&] {
-    const RollingHorizonPlanner own(options);
-    benchmark::DoNotOptimize(own.plan(snapshot, 1).value);
-    for (;;) {
-      sync.arrive_and_wait();  // go (or stop)
-      if (stop) return;
-      benchmark::DoNotOptimize(own.plan(snapshot, 1).value);
-      sync.arrive_and_wait();  // done
-    }
-  });
-  const RollingHorizonPlanner planner(options);
-  benchmark::DoNotOptimize(planner.plan(snapshot, 1).value);
-  for (auto _ : state) {
-    sync.arrive_and_wait();
-    benchmark::DoNotOptimize(planner.plan(snapshot, 1).value);
-    sync.arrive_and_wait();
+// guests), which no split of one search over two threads can beat. The second thread lives as
+// long as the object, so that its scratch frames are faulted in once, as in a run.
+class TwoCopies {
+ public:
+  explicit TwoCopies(const Snapshot& snapshot)
+      : snapshot_(snapshot), mine_(options()), other_([this] { serve(); }) {
+    benchmark::DoNotOptimize(mine_.plan(snapshot_, 1).value);
+    sync_.arrive_and_wait();  // the other copy is warm too
   }
-  stop = true;
-  sync.arrive_and_wait();
-  other.join();
-}
+  TwoCopies(const TwoCopies&) = delete;
+  TwoCopies& operator=(const TwoCopies&) = delete;
+  ~TwoCopies() {
+    stop_ = true;
+    sync_.arrive_and_wait();
+    other_.join();
+  }
+  void run() {
+    sync_.arrive_and_wait();
+    benchmark::DoNotOptimize(mine_.plan(snapshot_, 1).value);
+    sync_.arrive_and_wait();
+  }
+
+ private:
+  static PlannerOptions options() {
+    PlannerOptions o;
+    o.node_limit = UINT64_MAX;
+    return o;
+  }
+  void serve() {
+    const RollingHorizonPlanner own(options());
+    benchmark::DoNotOptimize(own.plan(snapshot_, 1).value);
+    sync_.arrive_and_wait();
+    for (;;) {
+      sync_.arrive_and_wait();  // go, or stop
+      if (stop_) return;
+      benchmark::DoNotOptimize(own.plan(snapshot_, 1).value);
+      sync_.arrive_and_wait();  // done
+    }
+  }
+  const Snapshot& snapshot_;
+  const RollingHorizonPlanner mine_;
+  std::barrier<> sync_{2};
+  bool stop_ = false;  // written before a barrier phase, read after it
+  std::thread other_;  // last: it starts once everything it uses exists
+};
 
 void register_case(const Settings& cfg, const DecisionCase& c) {
   const std::string name = "decision/" + c.name();
@@ -238,7 +258,8 @@ void register_case(const Settings& cfg, const DecisionCase& c) {
                                       [run](benchmark::State& s) { run(s, 2, false); }));
   if (want_copies && (!cfg.threads_only_large || seconds > 0.02))
     unit(benchmark::RegisterBenchmark((name + "/planner_x2").c_str(), [p](benchmark::State& s) {
-      run_two_copies(s, p->snapshot);
+      TwoCopies copies(p->snapshot);
+      for (auto _ : s) copies.run();
     }));
 }
 
@@ -280,6 +301,63 @@ int repeat_cases(const Settings& cfg) {
   return 0;
 }
 
+// --paired=N: for each selected case, N rounds of one decision on 1 thread, one on 2 threads and
+// two single-thread copies at once, back to back (in an order that turns every round), and the
+// median and range of the rounds' ratios. This host drifts by tens of percent over seconds to
+// minutes, which separate benchmark runs of 1 and 2 threads do not cancel; ratios taken within
+// a round of a few seconds do.
+int paired_cases(const Settings& cfg) {
+  const std::regex filter(cfg.filter);
+  std::printf("| case | 1 thread | 2 threads | 1→2 threads | 2 copies | rounds |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|\n");
+  for (const DecisionCase& c : case_list(cfg.cases)) {
+    const std::string name = "decision/" + c.name();
+    if (!std::regex_search(name + "/planner_t2/real_time", filter)) continue;
+    const Snapshot snapshot = make_snapshot(c);
+    PlannerOptions options;
+    options.node_limit = UINT64_MAX;
+    options.parallel_min_work = cfg.parallel_min_work;
+    const RollingHorizonPlanner one(options);
+    options.threads = 2;
+    const RollingHorizonPlanner two(options);
+    TwoCopies copies(snapshot);
+    benchmark::DoNotOptimize(one.plan(snapshot, 1).value);
+    benchmark::DoNotOptimize(two.plan(snapshot, 1).value);
+    std::vector<double> t1, t2, speedup, capacity;
+    for (int round = 0; round < cfg.paired; ++round) {
+      double took[3] = {0.0, 0.0, 0.0};
+      for (int k = 0; k < 3; ++k) {
+        const int which = (round + k) % 3;
+        const auto start = std::chrono::steady_clock::now();
+        if (which == 0) benchmark::DoNotOptimize(one.plan(snapshot, 1).value);
+        if (which == 1) benchmark::DoNotOptimize(two.plan(snapshot, 1).value);
+        if (which == 2) copies.run();
+        took[which] =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      }
+      t1.push_back(took[0]);
+      t2.push_back(took[1]);
+      speedup.push_back(took[0] / took[1]);
+      capacity.push_back(2.0 * took[0] / took[2]);
+    }
+    auto median = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      const std::size_t n = v.size();
+      return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    };
+    auto range = [&](const std::vector<double>& v) {
+      const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+      char out[64];
+      std::snprintf(out, sizeof out, "%.2f× (%.2f–%.2f)", median(v), *lo, *hi);
+      return std::string(out);
+    };
+    std::printf("| %s | %.2f ms | %.2f ms | %s | %s | %d |\n", c.name().c_str(), median(t1) * 1e3,
+                median(t2) * 1e3, range(speedup).c_str(), range(capacity).c_str(), cfg.paired);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
 }  // namespace
 }  // namespace jamsim::bench
 
@@ -300,6 +378,8 @@ int main(int argc, char** argv) {
       cfg.planner_nodes = std::stoull(n);
     } else if (const char* r = value("--repeat=")) {
       cfg.repeat = std::stoi(r);
+    } else if (const char* pr = value("--paired=")) {
+      cfg.paired = std::stoi(pr);
     } else if (const char* w = value("--parallel_min_work=")) {
       cfg.parallel_min_work = std::stoull(w);
     } else if (const char* t = value("--threads_everywhere")) {
@@ -311,6 +391,7 @@ int main(int argc, char** argv) {
     }
   }
   if (cfg.repeat > 0) return jamsim::bench::repeat_cases(cfg);
+  if (cfg.paired > 0) return jamsim::bench::paired_cases(cfg);
   for (const jamsim::bench::DecisionCase& c : jamsim::bench::case_list(cfg.cases))
     jamsim::bench::register_case(cfg, c);
   if (jamsim::bench::failures > 0) {
