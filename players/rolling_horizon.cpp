@@ -31,9 +31,11 @@ class PlannerThreads {
       : pool(static_cast<std::size_t>(threads - 1)), helpers(threads - 1) {}
   boost::asio::thread_pool pool;
   int helpers;
-  // Running mean of the time one last-stage child takes to search, in ns (0: none timed yet),
-  // over this planner's rounds. Only which thread searches a child depends on it.
-  std::atomic<double> child_ns{0.0};
+  // Running means of the time one child of a round takes to search, in ns (0: none timed yet),
+  // over this planner's rounds, by the stages below the children (0: last-stage children; the
+  // last entry holds every deeper level). Only which thread searches a child depends on them.
+  static constexpr std::size_t kLevels = 4;
+  std::array<std::atomic<double>, kLevels> child_ns{};
 };
 
 // A defender reply and its number of edges, which the tie rules ask for in every pass.
@@ -836,25 +838,32 @@ void Search::search_batch(const Node& nd, std::vector<Request>& batch) {
   // that spends it): sharing it would make the depth-1 rounds below it serial, and random
   // m = 12, h = 4 lost 1.78x -> 1.61x (B = 2) and 1.99x -> 1.69x (B = 3) that way. At h = 3 the
   // root round is the only one whose children have subtrees, and sharing it took the m = 15
-  // attacker decision from 1.14x to 1.77x. A round of last-stage children too small to repay
-  // waking a thread stays on this one; children with stages below them always repay it (on
-  // random m = 12, h = 4, B = 2 such rounds held a third of the two-thread time, serial).
-  // The cost of a last-stage child depends on how soon its attacks are bounded out, which no
-  // count predicts (16 children took 75 us in one tree and 350 us in another), so the planner
-  // times its rounds: rounds under about 100 us gained nothing from a second thread here.
+  // attacker decision from 1.14x to 1.77x. A round too small to repay waking a thread stays on
+  // this one. No count predicts a child's cost (16 last-stage children took 75 us in one tree and
+  // 350 us in another: it depends on how soon their attacks are bounded out), so the planner times
+  // its rounds, by the stages below their children, and predicts a round from its level's mean:
+  // rounds under about 100 us gained nothing from a second thread here. Until a level is timed,
+  // rounds of children with subtrees go to both threads (on random m = 12, h = 4, B = 2 they held
+  // a third of the two-thread time when serial); but in a small tree they cost a wake-up each, and
+  // the 30 us random m = 6, h = 4, B = 2 attacker decision took 100 us on two threads that way.
   const bool eligible = !helpers_.empty() && !in_parallel_ && nd.t < nd.end && count >= 2 &&
                         (nd.depth == 1 || nd.depth == 2 || (nd.depth == 0 && nd.end - nd.t <= 2));
-  const bool leaves = nd.t + 1 == nd.end;
-  bool parallel = eligible && !leaves;
-  std::atomic<double>* child_ns = eligible && leaves ? &s_.workers->child_ns : nullptr;
-  if (child_ns) {
-    const double per_child = child_ns->load(std::memory_order_relaxed);
-    parallel = s_.parallel_min_work == 0 ||
-               (per_child > 0.0 ? static_cast<double>(count) * per_child >= s_.parallel_min_ns
-                                : count * frame(nd.depth).attacks.size() >= s_.parallel_min_work);
+  if (!eligible) {
+    for (const Request& r : batch) search_child(nd, r);
+    return;
   }
-  const auto start =
-      child_ns ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
+  const bool leaves = nd.t + 1 == nd.end;
+  const auto below = static_cast<std::size_t>(nd.end - nd.t - 1);
+  std::atomic<double>* child_ns =
+      &s_.workers->child_ns[std::min(below, PlannerThreads::kLevels - 1)];
+  // Until a level is timed, a round of children with subtrees goes parallel (they usually
+  // repay it), and a round of last-stage children by its count of attacks.
+  const double per_child = child_ns->load(std::memory_order_relaxed);
+  const bool parallel =
+      s_.parallel_min_work == 0 ||
+      (per_child > 0.0 ? static_cast<double>(count) * per_child >= s_.parallel_min_ns
+                       : !leaves || count * frame(nd.depth).attacks.size() >= s_.parallel_min_work);
+  const auto start = std::chrono::steady_clock::now();
   // A round's time on one thread: its wall time when serial, the workers' busy time when not.
   auto learn = [&](double ns) {
     const double sample = ns / static_cast<double>(count);
@@ -863,9 +872,8 @@ void Search::search_batch(const Node& nd, std::vector<Request>& batch) {
   };
   if (!parallel) {
     for (const Request& r : batch) search_child(nd, r);
-    if (child_ns)
-      learn(std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start)
-                .count());
+    learn(
+        std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count());
     return;
   }
   // Claim the largest searches first, or the last one claimed (often the child where the
@@ -890,9 +898,8 @@ void Search::search_batch(const Node& nd, std::vector<Request>& batch) {
   auto region = std::make_shared<Region>();
   region->count = count;
   const Node node = nd;
-  const bool timed = child_ns != nullptr;
-  auto work = [region, &batch, &order, node, timed](Search& search) {
-    auto mark = timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
+  auto work = [region, &batch, &order, node](Search& search) {
+    auto mark = std::chrono::steady_clock::now();
     for (;;) {
       const std::size_t i = region->next.fetch_add(1, std::memory_order_relaxed);
       if (i >= region->count) return;
@@ -906,7 +913,7 @@ void Search::search_batch(const Node& nd, std::vector<Request>& batch) {
         search.s_.failed.store(true, std::memory_order_relaxed);
         failure = std::current_exception();
       }
-      if (timed) {  // counted before `done`, so that the waiting thread sees every child's time
+      {  // counted before `done`, so that the waiting thread sees every child's time
         const auto now = std::chrono::steady_clock::now();
         region->busy_ns.fetch_add(std::chrono::duration<double, std::nano>(now - mark).count(),
                                   std::memory_order_relaxed);
@@ -926,7 +933,7 @@ void Search::search_batch(const Node& nd, std::vector<Request>& batch) {
   std::unique_lock<std::mutex> hold(region->lock);
   region->all_done.wait(hold, [&] { return region->done == region->count; });
   if (region->error) std::rethrow_exception(region->error);
-  if (child_ns) learn(region->busy_ns.load(std::memory_order_relaxed));
+  learn(region->busy_ns.load(std::memory_order_relaxed));
 }
 
 // The defender's choice among the replies [first, last) of one attack (a min node): resolved

@@ -378,7 +378,8 @@ TEST(BaselinePlanner, TwoThreadsPlanLargeDecisionsExactlyAsOne) {
 // running time per child), rounds of children with stages below them always. The thread that
 // searches a child never changes what is found.
 TEST(BaselinePlanner, RoundsGoParallelByTheirPredictedTime) {
-  auto plan_with = [](double min_ns, std::size_t min_work, int horizon) {
+  // The last of `decisions` equal decisions by one planner, which times its rounds as it goes.
+  auto plan_with = [](double min_ns, std::size_t min_work, int horizon, int decisions) {
     PlannerOptions o;
     o.threads = 2;
     o.parallel_min_ns = min_ns;
@@ -391,32 +392,35 @@ TEST(BaselinePlanner, RoundsGoParallelByTheirPredictedTime) {
     c.budget = 2;
     c.who = Role::attacker;
     Plan last;
-    for (int i = 0; i < 3; ++i) last = planner.plan(bench::make_snapshot(c), 1);
+    for (int i = 0; i < decisions; ++i) last = planner.plan(bench::make_snapshot(c), 1);
     return last;
   };
-  const Plan one = RollingHorizonPlanner{}.plan(
-      bench::make_snapshot({bench::Family::random, 10, 3, 3, 2, Role::attacker}), 1);
-  // h = 3: the root's rounds (after its first attack) have children with one stage below them,
-  // and are shared whatever the thresholds. Rounds below a shared round stay on its thread, so
-  // the rounds the thresholds decide are those of last-stage children under the root's first
-  // attack: once a round is timed, a threshold of 0 sends all of them to both threads, an
-  // unreachable one none.
-  const Plan all = plan_with(0.0, 2048, 3);
-  const Plan none = plan_with(1e300, 2048, 3);
-  const Plan root_only = plan_with(1e300, ~std::size_t{0}, 3);
-  EXPECT_GT(root_only.parallel_rounds, 0u);
-  EXPECT_EQ(none.parallel_rounds, root_only.parallel_rounds);
-  EXPECT_GT(all.parallel_rounds, none.parallel_rounds);
-  for (const Plan* p : {&all, &none, &root_only}) {
-    EXPECT_EQ(p->actions, one.actions);
-    EXPECT_EQ(p->value, one.value);
-    EXPECT_EQ(p->nodes, one.nodes);
+  constexpr std::size_t kNever = ~std::size_t{0};
+  for (const int h : {2, 3, 4}) {
+    SCOPED_TRACE("h = " + std::to_string(h));
+    const Plan one = RollingHorizonPlanner{}.plan(
+        bench::make_snapshot({bench::Family::random, 10, h, h, 2, Role::attacker}), 1);
+    // Once the first decision has timed every level of rounds, a threshold of 0 sends every
+    // eligible round to both threads, an unreachable one none; parallel_min_work = 0 sends all.
+    const Plan all = plan_with(0.0, 2048, h, 3);
+    const Plan none = plan_with(1e300, 2048, h, 3);
+    const Plan forced = plan_with(1e300, 0, h, 3);
+    EXPECT_GT(all.parallel_rounds, 0u);
+    EXPECT_EQ(none.parallel_rounds, 0u);
+    EXPECT_EQ(forced.parallel_rounds, all.parallel_rounds);
+    for (const Plan* p : {&all, &none, &forced}) {
+      EXPECT_EQ(p->actions, one.actions);
+      EXPECT_EQ(p->value, one.value);
+      EXPECT_EQ(p->nodes, one.nodes);
+    }
+    // Before any timing, rounds of children with subtrees (h = 3: the root's; h = 4: depth 1's)
+    // go to both threads whatever the thresholds; at h = 2 the root round holds last-stage
+    // children, which go by their count of attacks.
+    if (h == 2)
+      EXPECT_EQ(plan_with(1e300, kNever, h, 1).parallel_rounds, 0u);
+    else
+      EXPECT_GT(plan_with(1e300, kNever, h, 1).parallel_rounds, 0u);
   }
-  // h = 2: the root round holds last-stage children, and goes by the thresholds alone.
-  EXPECT_EQ(plan_with(1e300, ~std::size_t{0}, 2).parallel_rounds, 0u);
-  EXPECT_GT(plan_with(0.0, 2048, 2).parallel_rounds, 0u);
-  // h = 4: depth-1 rounds hold children with subtrees, parallel whatever the thresholds.
-  EXPECT_GT(plan_with(1e300, ~std::size_t{0}, 4).parallel_rounds, 0u);
 }
 
 }  // namespace
