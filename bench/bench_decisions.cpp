@@ -7,8 +7,9 @@
 // Own flags (before Google Benchmark's): --cases=quick|full|target, --baseline_nodes=N,
 // --planner_nodes=N, --threads_everywhere (time 2 threads on small cases too),
 // --parallel_min_work=N (PlannerOptions::parallel_min_work, to tune it), --repeat=N (plan the
-// selected cases N times each, untimed: for callgrind), --paired=N (N back-to-back rounds of 1
-// thread, 2 threads and two copies per case; prints ratios, see paired_cases). Benchmark names are
+// selected cases N times each, untimed: for callgrind), --paired=N (N back-to-back rounds of the
+// planner, the baseline, 2 threads and two copies per case; prints the rounds' median ratios,
+// see paired_cases). Benchmark names are
 // decision/<case>/<planner|baseline|planner_t2|planner_x2>; planner_x2 is two single-thread
 // copies of the decision at once (TwoCopies), where planner_t2 is timed.
 #include <benchmark/benchmark.h>
@@ -19,6 +20,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
+#include <optional>
 #include <regex>
 #include <string>
 #include <thread>
@@ -301,58 +304,117 @@ int repeat_cases(const Settings& cfg) {
   return 0;
 }
 
-// --paired=N: for each selected case, N rounds of one decision on 1 thread, one on 2 threads and
-// two single-thread copies at once, back to back (in an order that turns every round), and the
-// median and range of the rounds' ratios. This host drifts by tens of percent over seconds to
-// minutes, which separate benchmark runs of 1 and 2 threads do not cancel; ratios taken within
-// a round of a few seconds do.
+double median_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// "median× (min–max)" of a list of ratios.
+std::string ratio_range(const std::vector<double>& v, const char* digits) {
+  if (v.empty()) return "-";
+  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+  const std::string f = std::string("%.") + digits + "f× (%." + digits + "f–%." + digits + "f)";
+  char out[96];
+  std::snprintf(out, sizeof out, f.c_str(), median_of(v), *lo, *hi);
+  return out;
+}
+
+std::string ms_or_dash(const std::vector<double>& seconds) {
+  if (seconds.empty()) return "-";
+  char out[32];
+  const double s = median_of(seconds);
+  if (s < 1e-3)
+    std::snprintf(out, sizeof out, "%.2f µs", s * 1e6);
+  else
+    std::snprintf(out, sizeof out, "%.2f ms", s * 1e3);
+  return out;
+}
+
+// --paired=N: for each selected case, N rounds that each time the planner on 1 thread and, as
+// the filter selects them, the baseline, the planner on 2 threads and two single-thread copies
+// at once, back to back in an order that turns every round; then the median and range of the
+// rounds' ratios. This host drifts by tens of percent over seconds to minutes, which separate
+// benchmark runs do not cancel; ratios taken within one round of a few milliseconds do. A round
+// times a batch of decisions of each kind, of at least 2 ms, so that the clock's resolution does
+// not count. Nothing is compared here: run without --paired for the plan check.
 int paired_cases(const Settings& cfg) {
   const std::regex filter(cfg.filter);
-  std::printf("| case | 1 thread | 2 threads | 1→2 threads | 2 copies | rounds |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|\n");
+  std::printf(
+      "| case | planner | baseline | baseline/planner | 2 threads | 1→2 threads | 2 copies | "
+      "rounds "
+      "|\n|---|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const DecisionCase& c : case_list(cfg.cases)) {
     const std::string name = "decision/" + c.name();
-    if (!std::regex_search(name + "/planner_t2/real_time", filter)) continue;
+    const bool want_planner = std::regex_search(name + "/planner/real_time", filter);
+    const bool want_threads = std::regex_search(name + "/planner_t2/real_time", filter);
+    const bool want_copies = std::regex_search(name + "/planner_x2/real_time", filter);
+    bool want_baseline = std::regex_search(name + "/baseline/real_time", filter);
+    if (!want_planner && !want_threads && !want_copies && !want_baseline) continue;
     const Snapshot snapshot = make_snapshot(c);
+    if (baseline_estimate(snapshot) > static_cast<double>(cfg.baseline_nodes))
+      want_baseline = false;
     PlannerOptions options;
     options.node_limit = UINT64_MAX;
     options.parallel_min_work = cfg.parallel_min_work;
     const RollingHorizonPlanner one(options);
     options.threads = 2;
     const RollingHorizonPlanner two(options);
-    TwoCopies copies(snapshot);
-    benchmark::DoNotOptimize(one.plan(snapshot, 1).value);
-    benchmark::DoNotOptimize(two.plan(snapshot, 1).value);
-    std::vector<double> t1, t2, speedup, capacity;
-    for (int round = 0; round < cfg.paired; ++round) {
-      double took[3] = {0.0, 0.0, 0.0};
-      for (int k = 0; k < 3; ++k) {
-        const int which = (round + k) % 3;
-        const auto start = std::chrono::steady_clock::now();
-        if (which == 0) benchmark::DoNotOptimize(one.plan(snapshot, 1).value);
-        if (which == 1) benchmark::DoNotOptimize(two.plan(snapshot, 1).value);
-        if (which == 2) copies.run();
-        took[which] =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const BaselinePlanner reference(cfg.baseline_nodes);
+    std::optional<TwoCopies> copies;
+    if (want_copies) copies.emplace(snapshot);
+    // Each kind once untimed (threads started, scratch faulted in), and a batch size from it.
+    auto clocked = [](auto&& f) {
+      const auto start = std::chrono::steady_clock::now();
+      f();
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    auto batch_for = [](double once) {
+      return std::max(1, static_cast<int>(std::ceil(2e-3 / std::max(once, 1e-9))));
+    };
+    std::vector<std::function<void()>> kinds;
+    kinds.emplace_back([&] { benchmark::DoNotOptimize(one.plan(snapshot, 1).value); });
+    if (want_baseline) {
+      try {
+        benchmark::DoNotOptimize(reference.plan(snapshot, 1).value);
+      } catch (const PlannerLimitError&) {
+        want_baseline = false;
       }
-      t1.push_back(took[0]);
-      t2.push_back(took[1]);
-      speedup.push_back(took[0] / took[1]);
-      capacity.push_back(2.0 * took[0] / took[2]);
     }
-    auto median = [](std::vector<double> v) {
-      std::sort(v.begin(), v.end());
-      const std::size_t n = v.size();
-      return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-    };
-    auto range = [&](const std::vector<double>& v) {
-      const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
-      char out[64];
-      std::snprintf(out, sizeof out, "%.2f× (%.2f–%.2f)", median(v), *lo, *hi);
-      return std::string(out);
-    };
-    std::printf("| %s | %.2f ms | %.2f ms | %s | %s | %d |\n", c.name().c_str(), median(t1) * 1e3,
-                median(t2) * 1e3, range(speedup).c_str(), range(capacity).c_str(), cfg.paired);
+    kinds.emplace_back(
+        [&] { benchmark::DoNotOptimize(want_baseline ? reference.plan(snapshot, 1).value : 0.0); });
+    kinds.emplace_back([&] {
+      if (want_threads) benchmark::DoNotOptimize(two.plan(snapshot, 1).value);
+    });
+    kinds.emplace_back([&] {
+      if (copies) copies->run();
+    });
+    const bool wanted[4] = {true, want_baseline, want_threads, want_copies};
+    int batch[4] = {1, 1, 1, 1};
+    for (std::size_t k = 0; k < kinds.size(); ++k)
+      if (wanted[k]) batch[k] = batch_for(clocked(kinds[k]));
+    batch[2] = batch[3] = batch[0];  // the same work as the one-thread batch
+    std::vector<double> per[4];
+    std::vector<double> ratio, speedup, capacity;
+    for (int round = 0; round < cfg.paired; ++round) {
+      double took[4] = {0.0, 0.0, 0.0, 0.0};
+      for (std::size_t j = 0; j < kinds.size(); ++j) {
+        const std::size_t k = (static_cast<std::size_t>(round) + j) % kinds.size();
+        if (!wanted[k]) continue;
+        took[k] = clocked([&] {
+                    for (int i = 0; i < batch[k]; ++i) kinds[k]();
+                  }) /
+                  batch[k];
+        per[k].push_back(took[k]);
+      }
+      if (want_baseline) ratio.push_back(took[1] / took[0]);
+      if (want_threads) speedup.push_back(took[0] / took[2]);
+      if (want_copies) capacity.push_back(2.0 * took[0] / took[3]);
+    }
+    std::printf("| %s | %s | %s | %s | %s | %s | %s | %d |\n", c.name().c_str(),
+                ms_or_dash(per[0]).c_str(), ms_or_dash(per[1]).c_str(),
+                ratio_range(ratio, "0").c_str(), ms_or_dash(per[2]).c_str(),
+                ratio_range(speedup, "2").c_str(), ratio_range(capacity, "2").c_str(), cfg.paired);
     std::fflush(stdout);
   }
   return 0;
