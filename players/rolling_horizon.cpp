@@ -212,11 +212,13 @@ struct Shared {
         limit(options.node_limit),
         parallel_min_work(options.parallel_min_work),
         parallel_min_ns(options.parallel_min_ns),
+        parallel_min_ns_subtrees(options.parallel_min_ns_subtrees),
         workers(w) {}
   Tables tables;
   std::uint64_t limit;
   std::size_t parallel_min_work;
   double parallel_min_ns;
+  double parallel_min_ns_subtrees;
   PlannerThreads* workers;
   std::uint64_t parallel_rounds = 0;  // written by the planning thread only
   std::atomic<std::uint64_t> nodes{0};
@@ -842,10 +844,12 @@ void Search::search_batch(const Node& nd, std::vector<Request>& batch) {
   // this one. No count predicts a child's cost (16 last-stage children took 75 us in one tree and
   // 350 us in another: it depends on how soon their attacks are bounded out), so the planner times
   // its rounds, by the stages below their children, and predicts a round from its level's mean:
-  // rounds under about 100 us gained nothing from a second thread here. Until a level is timed,
-  // rounds of children with subtrees go to both threads (on random m = 12, h = 4, B = 2 they held
-  // a third of the two-thread time when serial); but in a small tree they cost a wake-up each, and
-  // the 30 us random m = 6, h = 4, B = 2 attacker decision took 100 us on two threads that way.
+  // last-stage rounds under about 100 us gained nothing from a second thread here. Rounds of
+  // children with subtrees repay it sooner (random m = 10, h = 4, B = 2: 1.14x with 200 us for
+  // them, 1.32x with 50 us; the m = 5, h = 4, B = 2 one lost 8% at 50 us, 25% at 10 us). Until a
+  // level is timed, such rounds go to both threads (on random m = 12, h = 4, B = 2 they held a
+  // third of the two-thread time when serial); they used to go always, and the 30 us random
+  // m = 6, h = 4, B = 2 attacker decision took 100 us on two threads that way.
   const bool eligible = !helpers_.empty() && !in_parallel_ && nd.t < nd.end && count >= 2 &&
                         (nd.depth == 1 || nd.depth == 2 || (nd.depth == 0 && nd.end - nd.t <= 2));
   if (!eligible) {
@@ -861,7 +865,8 @@ void Search::search_batch(const Node& nd, std::vector<Request>& batch) {
   const double per_child = child_ns->load(std::memory_order_relaxed);
   const bool parallel =
       s_.parallel_min_work == 0 ||
-      (per_child > 0.0 ? static_cast<double>(count) * per_child >= s_.parallel_min_ns
+      (per_child > 0.0 ? static_cast<double>(count) * per_child >=
+                             (leaves ? s_.parallel_min_ns : s_.parallel_min_ns_subtrees)
                        : !leaves || count * frame(nd.depth).attacks.size() >= s_.parallel_min_work);
   const auto start = std::chrono::steady_clock::now();
   // A round's time on one thread: its wall time when serial, the workers' busy time when not.

@@ -350,6 +350,7 @@ TEST(BaselinePlanner, TwoThreadsPlanLargeDecisionsExactlyAsOne) {
   PlannerOptions two;
   two.threads = 2;
   two.parallel_min_ns = 0.0;
+  two.parallel_min_ns_subtrees = 0.0;
   const RollingHorizonPlanner one_thread;
   const RollingHorizonPlanner two_threads(two);
   std::uint64_t rounds = 0;
@@ -374,15 +375,16 @@ TEST(BaselinePlanner, TwoThreadsPlanLargeDecisionsExactlyAsOne) {
   EXPECT_GT(rounds, 0u) << "no round of these decisions was large enough to run in parallel";
 }
 
-// Which rounds go parallel: rounds of last-stage children by their predicted time (the planner's
-// running time per child), rounds of children with stages below them always. The thread that
-// searches a child never changes what is found.
+// Which rounds go parallel: by their predicted time (the planner's running time per child, by
+// the stages below the children), and, before a level is timed, rounds of children with stages
+// below them always. The thread that searches a child never changes what is found.
 TEST(BaselinePlanner, RoundsGoParallelByTheirPredictedTime) {
   // The last of `decisions` equal decisions by one planner, which times its rounds as it goes.
   auto plan_with = [](double min_ns, std::size_t min_work, int horizon, int decisions) {
     PlannerOptions o;
     o.threads = 2;
     o.parallel_min_ns = min_ns;
+    o.parallel_min_ns_subtrees = min_ns;
     o.parallel_min_work = min_work;
     const RollingHorizonPlanner planner(o);
     bench::DecisionCase c;
