@@ -311,12 +311,12 @@ double median_of(std::vector<double> v) {
 }
 
 // "median× (min–max)" of a list of ratios.
-std::string ratio_range(const std::vector<double>& v, const char* digits) {
+std::string ratio_range(const std::vector<double>& v, int digits) {
   if (v.empty()) return "-";
   const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
-  const std::string f = std::string("%.") + digits + "f× (%." + digits + "f–%." + digits + "f)";
   char out[96];
-  std::snprintf(out, sizeof out, f.c_str(), median_of(v), *lo, *hi);
+  std::snprintf(out, sizeof out, "%.*f× (%.*f–%.*f)", digits, median_of(v), digits, *lo, digits,
+                *hi);
   return out;
 }
 
@@ -337,13 +337,12 @@ std::string ms_or_dash(const std::vector<double>& seconds) {
 // rounds' ratios. This host drifts by tens of percent over seconds to minutes, which separate
 // benchmark runs do not cancel; ratios taken within one round of a few milliseconds do. A round
 // times a batch of decisions of each kind, of at least 2 ms, so that the clock's resolution does
-// not count. Nothing is compared here: run without --paired for the plan check.
+// not count. Before anything is timed, the baseline's plan and the two-thread plan are checked
+// against the planner's, as the benchmarks check them; a difference fails the program.
 int paired_cases(const Settings& cfg) {
   const std::regex filter(cfg.filter);
-  std::printf(
-      "| case | planner | baseline | baseline/planner | 2 threads | 1→2 threads | 2 copies | "
-      "rounds "
-      "|\n|---|---:|---:|---:|---:|---:|---:|---:|\n");
+  std::printf("| case | planner | baseline | baseline/planner | 2 threads | 1→2 threads ");
+  std::printf("| 2 copies | rounds |\n|---|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const DecisionCase& c : case_list(cfg.cases)) {
     const std::string name = "decision/" + c.name();
     const bool want_planner = std::regex_search(name + "/planner/real_time", filter);
@@ -372,15 +371,27 @@ int paired_cases(const Settings& cfg) {
     auto batch_for = [](double once) {
       return std::max(1, static_cast<int>(std::ceil(2e-3 / std::max(once, 1e-9))));
     };
-    std::vector<std::function<void()>> kinds;
-    kinds.emplace_back([&] { benchmark::DoNotOptimize(one.plan(snapshot, 1).value); });
+    const Plan mine = one.plan(snapshot, 1);
     if (want_baseline) {
       try {
-        benchmark::DoNotOptimize(reference.plan(snapshot, 1).value);
+        if (!same_plan(mine, reference.plan(snapshot, 1))) {
+          std::fprintf(stderr, "PLANS DIFFER %s: planner and baseline\n", name.c_str());
+          return 1;
+        }
       } catch (const PlannerLimitError&) {
         want_baseline = false;
       }
     }
+    if (want_threads) {
+      const Plan shared = two.plan(snapshot, 1);
+      if (shared.actions != mine.actions || shared.value != mine.value ||
+          shared.nodes != mine.nodes) {
+        std::fprintf(stderr, "PLANS DIFFER %s: one and two threads\n", name.c_str());
+        return 1;
+      }
+    }
+    std::vector<std::function<void()>> kinds;
+    kinds.emplace_back([&] { benchmark::DoNotOptimize(one.plan(snapshot, 1).value); });
     kinds.emplace_back(
         [&] { benchmark::DoNotOptimize(want_baseline ? reference.plan(snapshot, 1).value : 0.0); });
     kinds.emplace_back([&] {
@@ -413,8 +424,8 @@ int paired_cases(const Settings& cfg) {
     }
     std::printf("| %s | %s | %s | %s | %s | %s | %s | %d |\n", c.name().c_str(),
                 ms_or_dash(per[0]).c_str(), ms_or_dash(per[1]).c_str(),
-                ratio_range(ratio, "0").c_str(), ms_or_dash(per[2]).c_str(),
-                ratio_range(speedup, "2").c_str(), ratio_range(capacity, "2").c_str(), cfg.paired);
+                ratio_range(ratio, 0).c_str(), ms_or_dash(per[2]).c_str(),
+                ratio_range(speedup, 2).c_str(), ratio_range(capacity, 2).c_str(), cfg.paired);
     std::fflush(stdout);
   }
   return 0;
