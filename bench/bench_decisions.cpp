@@ -21,10 +21,12 @@
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <iterator>
 #include <optional>
 #include <regex>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "bench/baseline_planner.hpp"
@@ -130,6 +132,16 @@ struct Prepared {
 
 int failures = 0;
 
+// A timed planner: no node cap (the cases were sized when registered).
+PlannerOptions timed_options(int threads = 1,
+                             std::size_t min_work = PlannerOptions{}.parallel_min_work) {
+  PlannerOptions o;
+  o.node_limit = UINT64_MAX;
+  o.threads = threads;
+  o.parallel_min_work = min_work;
+  return o;
+}
+
 // Two copies of one single-thread decision at once, each on a thread of its own with a planner
 // of its own: they share nothing but the snapshot, so 2 x planner / (their time) is what this
 // machine gives this very work from a second core (shared caches, memory, a host's other
@@ -138,7 +150,7 @@ int failures = 0;
 class TwoCopies {
  public:
   explicit TwoCopies(const Snapshot& snapshot)
-      : snapshot_(snapshot), mine_(options()), other_([this] { serve(); }) {
+      : snapshot_(snapshot), mine_(timed_options()), other_([this] { serve(); }) {
     benchmark::DoNotOptimize(mine_.plan(snapshot_, 1).value);
     sync_.arrive_and_wait();  // the other copy is warm too
   }
@@ -156,13 +168,8 @@ class TwoCopies {
   }
 
  private:
-  static PlannerOptions options() {
-    PlannerOptions o;
-    o.node_limit = UINT64_MAX;
-    return o;
-  }
   void serve() {
-    const RollingHorizonPlanner own(options());
+    const RollingHorizonPlanner own(timed_options());
     benchmark::DoNotOptimize(own.plan(snapshot_, 1).value);
     sync_.arrive_and_wait();
     for (;;) {
@@ -226,11 +233,7 @@ void register_case(const Settings& cfg, const DecisionCase& c) {
 
   auto run = [p, min_work = cfg.parallel_min_work](benchmark::State& state, int threads,
                                                    bool baseline) {
-    PlannerOptions options;
-    options.node_limit = UINT64_MAX;
-    options.threads = threads;
-    options.parallel_min_work = min_work;
-    const RollingHorizonPlanner planner(options);
+    const RollingHorizonPlanner planner(timed_options(threads, min_work));
     const BaselinePlanner reference;
     std::uint64_t nodes = 0;
     // A planner's first decision starts its threads and faults in its scratch frames; a run
@@ -353,24 +356,9 @@ int paired_cases(const Settings& cfg) {
     const Snapshot snapshot = make_snapshot(c);
     if (baseline_estimate(snapshot) > static_cast<double>(cfg.baseline_nodes))
       want_baseline = false;
-    PlannerOptions options;
-    options.node_limit = UINT64_MAX;
-    options.parallel_min_work = cfg.parallel_min_work;
-    const RollingHorizonPlanner one(options);
-    options.threads = 2;
-    const RollingHorizonPlanner two(options);
+    const RollingHorizonPlanner one(timed_options(1, cfg.parallel_min_work));
+    const RollingHorizonPlanner two(timed_options(2, cfg.parallel_min_work));
     const BaselinePlanner reference(cfg.baseline_nodes);
-    std::optional<TwoCopies> copies;
-    if (want_copies) copies.emplace(snapshot);
-    // Each kind once untimed (threads started, scratch faulted in), and a batch size from it.
-    auto clocked = [](auto&& f) {
-      const auto start = std::chrono::steady_clock::now();
-      f();
-      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    };
-    auto batch_for = [](double once) {
-      return std::max(1, static_cast<int>(std::ceil(2e-3 / std::max(once, 1e-9))));
-    };
     const Plan mine = one.plan(snapshot, 1);
     if (want_baseline) {
       try {
@@ -390,42 +378,58 @@ int paired_cases(const Settings& cfg) {
         return 1;
       }
     }
-    std::vector<std::function<void()>> kinds;
-    kinds.emplace_back([&] { benchmark::DoNotOptimize(one.plan(snapshot, 1).value); });
-    kinds.emplace_back(
-        [&] { benchmark::DoNotOptimize(want_baseline ? reference.plan(snapshot, 1).value : 0.0); });
-    kinds.emplace_back([&] {
-      if (want_threads) benchmark::DoNotOptimize(two.plan(snapshot, 1).value);
-    });
-    kinds.emplace_back([&] {
-      if (copies) copies->run();
-    });
-    const bool wanted[4] = {true, want_baseline, want_threads, want_copies};
-    int batch[4] = {1, 1, 1, 1};
-    for (std::size_t k = 0; k < kinds.size(); ++k)
-      if (wanted[k]) batch[k] = batch_for(clocked(kinds[k]));
-    batch[2] = batch[3] = batch[0];  // the same work as the one-thread batch
-    std::vector<double> per[4];
-    std::vector<double> ratio, speedup, capacity;
-    for (int round = 0; round < cfg.paired; ++round) {
-      double took[4] = {0.0, 0.0, 0.0, 0.0};
-      for (std::size_t j = 0; j < kinds.size(); ++j) {
-        const std::size_t k = (static_cast<std::size_t>(round) + j) % kinds.size();
-        if (!wanted[k]) continue;
-        took[k] = clocked([&] {
-                    for (int i = 0; i < batch[k]; ++i) kinds[k]();
-                  }) /
-                  batch[k];
-        per[k].push_back(took[k]);
+    std::optional<TwoCopies> copies;
+    if (want_copies) copies.emplace(snapshot);
+    // What a round times: `once` repeated `batch` times, the time per decision kept per round.
+    struct Kind {
+      Kind(bool w, std::function<void()> f) : wanted(w), once(std::move(f)) {}
+      bool wanted;
+      std::function<void()> once;
+      int batch = 1;
+      std::vector<double> seconds;
+    };
+    Kind kinds[] = {
+        {true, [&] { benchmark::DoNotOptimize(one.plan(snapshot, 1).value); }},
+        {want_baseline, [&] { benchmark::DoNotOptimize(reference.plan(snapshot, 1).value); }},
+        {want_threads, [&] { benchmark::DoNotOptimize(two.plan(snapshot, 1).value); }},
+        {want_copies, [&] { copies->run(); }},
+    };
+    Kind& single = kinds[0];
+    Kind& baseline = kinds[1];
+    Kind& threads = kinds[2];
+    Kind& pair = kinds[3];
+    auto clocked = [](const std::function<void()>& f, int times) {
+      const auto start = std::chrono::steady_clock::now();
+      for (int i = 0; i < times; ++i) f();
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    // One more decision of each kind sizes its batch to at least 2 ms (the checks above started
+    // the threads and faulted in the scratch); two threads and two copies do the one-thread
+    // batch's work.
+    for (Kind& k : kinds)
+      if (k.wanted)
+        k.batch =
+            std::max(1, static_cast<int>(std::ceil(2e-3 / std::max(clocked(k.once, 1), 1e-9))));
+    threads.batch = pair.batch = single.batch;
+    constexpr std::size_t kKinds = std::size(kinds);
+    for (int round = 0; round < cfg.paired; ++round)
+      for (std::size_t j = 0; j < kKinds; ++j) {
+        Kind& k = kinds[(static_cast<std::size_t>(round) + j) % kKinds];
+        if (k.wanted) k.seconds.push_back(clocked(k.once, k.batch) / k.batch);
       }
-      if (want_baseline) ratio.push_back(took[1] / took[0]);
-      if (want_threads) speedup.push_back(took[0] / took[2]);
-      if (want_copies) capacity.push_back(2.0 * took[0] / took[3]);
-    }
+    auto ratios = [&](const Kind& over, const Kind& under, double factor) {
+      std::vector<double> out;
+      if (over.wanted && under.wanted)
+        for (std::size_t r = 0; r < over.seconds.size(); ++r)
+          out.push_back(factor * over.seconds[r] / under.seconds[r]);
+      return out;
+    };
     std::printf("| %s | %s | %s | %s | %s | %s | %s | %d |\n", c.name().c_str(),
-                ms_or_dash(per[0]).c_str(), ms_or_dash(per[1]).c_str(),
-                ratio_range(ratio, 0).c_str(), ms_or_dash(per[2]).c_str(),
-                ratio_range(speedup, 2).c_str(), ratio_range(capacity, 2).c_str(), cfg.paired);
+                ms_or_dash(single.seconds).c_str(), ms_or_dash(baseline.seconds).c_str(),
+                ratio_range(ratios(baseline, single, 1.0), 0).c_str(),
+                ms_or_dash(threads.seconds).c_str(),
+                ratio_range(ratios(single, threads, 1.0), 2).c_str(),
+                ratio_range(ratios(single, pair, 2.0), 2).c_str(), cfg.paired);
     std::fflush(stdout);
   }
   return 0;

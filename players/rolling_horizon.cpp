@@ -611,9 +611,9 @@ class Search {
   const Tables& t_;
   std::size_t state_size_ = 0;
   std::unique_ptr<Scratch> scratch_;
-  // The state scratch_->leaves holds the values of; never valid across plans, whose rules differ.
+  // The state scratch_->leaves holds the values of (empty: none yet). A Search lives for one
+  // plan, so the table is never reused across plans, whose rules differ.
   std::vector<double> leaves_x_;
-  bool leaves_valid_ = false;
   std::uint64_t pending_ = 0;
   bool in_parallel_ = false;
   std::vector<Search*> helpers_;  // other workers' searches, used from depth 0 and 1 only
@@ -860,13 +860,13 @@ void Search::search_batch(const Node& nd, std::vector<Request>& batch) {
   const auto below = static_cast<std::size_t>(nd.end - nd.t - 1);
   std::atomic<double>* child_ns =
       &s_.workers->child_ns[std::min(below, PlannerThreads::kLevels - 1)];
-  // Until a level is timed, a round of children with subtrees goes parallel (they usually
-  // repay it), and a round of last-stage children by its count of attacks.
   const double per_child = child_ns->load(std::memory_order_relaxed);
+  const double min_ns = leaves ? s_.parallel_min_ns : s_.parallel_min_ns_subtrees;
+  // Not timed yet: a round of children with subtrees goes (they usually repay it), one of
+  // last-stage children by its count of attacks. parallel_min_work = 0 sends every round (tests).
   const bool parallel =
       s_.parallel_min_work == 0 ||
-      (per_child > 0.0 ? static_cast<double>(count) * per_child >=
-                             (leaves ? s_.parallel_min_ns : s_.parallel_min_ns_subtrees)
+      (per_child > 0.0 ? static_cast<double>(count) * per_child >= min_ns
                        : !leaves || count * frame(nd.depth).attacks.size() >= s_.parallel_min_work);
   const auto start = std::chrono::steady_clock::now();
   // A round's time on one thread: its wall time when serial, the workers' busy time when not.
@@ -1043,10 +1043,9 @@ Result Search::solve_last(const Node& nd, Frame& f, bool attacker_chooses,
   // A leaf's value is a function of the node's state and the leaf's active set alone, so the
   // table stays valid while consecutive last-stage nodes have the same state: siblings that
   // differ only in energy (a quarter of the last-stage nodes of the small defender decisions).
-  if (!leaves_valid_ || std::memcmp(leaves_x_.data(), nd.x, sizeof(double) * state_size_) != 0) {
+  if (leaves_x_.empty() || std::memcmp(leaves_x_.data(), nd.x, sizeof(double) * state_size_) != 0) {
     scratch_->leaves.reset(t_.spec.graph.edge_count());
     leaves_x_.assign(nd.x, nd.x + state_size_);
-    leaves_valid_ = true;
   }
   // Values one attack into a: exact (tie rules applied), or at_most a bound below `floor`.
   // Replies are valued largest mask first, as the general search tries them: the strongest
