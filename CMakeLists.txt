@@ -20,11 +20,12 @@ find_package(yaml-cpp REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 
 add_library(jamsim_warnings INTERFACE)
 target_compile_options(jamsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-                       -Wno-sign-conversion)
+                       -Wsign-conversion)
 if(JAMSIM_WERROR)
   target_compile_options(jamsim_warnings INTERFACE -Werror)
 endif()
@@ -33,14 +34,18 @@ if(JAMSIM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-configure_file(sim/version.hpp.in ${CMAKE_BINARY_DIR}/generated/sim/version.hpp @ONLY)
+include(cmake/JamsimLayers.cmake)
 
-# Libraries, bottom up: jamsim_kernel (sim/) <- jamsim_agents <- jamsim_players <- jamsim_sim
-# (sim/: scenario loading, trace, runner) <- the jamsim command. CMake resolves target names at
-# generate time, so sim/ can define both ends of the chain.
+# The layers, bottom up (docs/architecture.md): sim (the kernel) <- agents <- players <- app.
 add_subdirectory(sim)
 add_subdirectory(agents)
 add_subdirectory(players)
+add_subdirectory(app)
+
+# The decision cases the benchmarks time and the baseline tests compare.
+add_library(jamsim_bench_cases INTERFACE)
+jamsim_expose(jamsim_bench_cases bench HEADERS cases.hpp)
+target_link_libraries(jamsim_bench_cases INTERFACE jamsim_players_core)
 
 if(JAMSIM_BUILD_TESTS)
   find_package(GTest REQUIRED)
@@ -53,3 +58,23 @@ if(JAMSIM_BUILD_BENCH AND EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
     add_subdirectory(bench)
   endif()
 endif()
+
+# Installing: the jamsim command, the public headers (the kernel, the model, the Strategy interface
+# and the planners) and a CMake package, so that a project of its own can build a strategy against
+# jamsim::players (tests/install does exactly that).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS jamsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS jamsim_warnings jamsim_step jamsim_kernel jamsim_agents jamsim_agents_process jamsim_players_core
+                jamsim_players_game jamsim_players_search jamsim_players_strategies jamsim_players
+        EXPORT jamsimTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY sim agents players DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/jamsim
+        FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT jamsimTargets NAMESPACE jamsim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/jamsim)
+configure_package_config_file(cmake/jamsimConfig.cmake.in
+                              ${CMAKE_BINARY_DIR}/jamsimConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/jamsim)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/jamsimConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/jamsimConfig.cmake ${CMAKE_BINARY_DIR}/jamsimConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/jamsim)

@@ -1,10 +1,8 @@
-add_library(jamsim_agents
-  graph.cpp
-  consensus.cpp
-  link_model.cpp
-  swarm_process.cpp
-  link_layer_process.cpp
-  clustering.cpp
-  connectivity.cpp
-)
-target_link_libraries(jamsim_agents PUBLIC jamsim_kernel Eigen3::Eigen PRIVATE jamsim_warnings)
+# The swarm model (no kernel), and apart from it the kernel-bound processes.
+jamsim_library(jamsim_agents agents graph.cpp consensus.cpp link_model.cpp clustering.cpp
+               connectivity.cpp)
+target_link_libraries(jamsim_agents PUBLIC Eigen3::Eigen)
+
+jamsim_library(jamsim_agents_process agents/process process/swarm_process.cpp
+               process/link_layer_process.cpp)
+target_link_libraries(jamsim_agents_process PUBLIC jamsim_agents jamsim_kernel)

@@ -29,10 +29,10 @@
 #include <utility>
 #include <vector>
 
-#include "bench/baseline_planner.hpp"
 #include "bench/cases.hpp"
-#include "players/rolling_horizon.hpp"
-#include "players/tie_break.hpp"
+#include "players/game/tie_break.hpp"
+#include "players/search/baseline_planner.hpp"
+#include "players/search/rolling_horizon.hpp"
 
 namespace jamsim::bench {
 namespace {

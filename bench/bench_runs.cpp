@@ -11,7 +11,7 @@
 #include <thread>
 #include <vector>
 
-#include "sim/simulation.hpp"
+#include "app/run/simulation.hpp"
 
 namespace jamsim::bench {
 namespace {

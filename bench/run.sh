@@ -32,4 +32,4 @@ echo "run benchmarks..." >&2
   >/dev/null 2>"$out/runs.log" || { cat "$out/runs.log" >&2; exit 1; }
 echo "whole process: jamsim run scenarios/paper-case-1.yaml --steps 1000..." >&2
 python3 "$root/bench/table.py" --decisions "$out/decisions.json" --runs "$out/runs.json" \
-  --jamsim "$build/sim/jamsim" --root "$root"
+  --jamsim "$build/jamsim" --root "$root"

@@ -1,7 +1,7 @@
 # The paper's Case 1 with its attacker played by another process: examples/external_attacker.py,
 # a greedy Python policy, against jamsim's rolling-horizon defender. See README, "Co-simulation":
 #   python3 examples/external_attacker.py unix:/tmp/jamsim-attacker.sock &
-#   build/sim/jamsim run examples/external-attacker.yaml
+#   build/jamsim run examples/external-attacker.yaml
 name: external-attacker
 description: "Paper Case 1's timing; the attacker is an external Python process"
 steps: 40

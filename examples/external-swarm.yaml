@@ -2,7 +2,7 @@
 # links of every step from jamsim and answers with the agents' next states. See README,
 # "Co-simulation":
 #   python3 examples/external_swarm.py unix:/tmp/jamsim-swarm.sock &
-#   build/sim/jamsim run examples/external-swarm.yaml
+#   build/jamsim run examples/external-swarm.yaml
 name: external-swarm
 description: "Paper Case 1; the swarm is an external Python process"
 steps: 40

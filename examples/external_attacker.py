@@ -2,7 +2,7 @@
 """An attacker for jamsim in plain Python (standard library only): a stand-in for a learned policy.
 
     python3 examples/external_attacker.py [ENDPOINT]     # default unix:/tmp/jamsim-attacker.sock
-    build/sim/jamsim run examples/external-attacker.yaml
+    build/jamsim run examples/external-attacker.yaml
 
 jamsim listens on the scenario's endpoint; this process connects (retrying for a while, so it may
 start first), says hello, and then answers every `decide` with a `plan` (docs/protocol.md). The

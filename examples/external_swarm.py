@@ -2,7 +2,7 @@
 """A swarm for jamsim in plain Python (standard library only): where a drone simulator plugs in.
 
     python3 examples/external_swarm.py [ENDPOINT]     # default unix:/tmp/jamsim-swarm.sock
-    build/sim/jamsim run examples/external-swarm.yaml
+    build/jamsim run examples/external-swarm.yaml
 
 jamsim decides which radio links are up at each step (the players jam and recover them); this
 process owns the agents. At each `step` it gets the active edges E_k and answers with the agents'

@@ -1,11 +1,32 @@
-add_library(jamsim_players
-  schedule.cpp
-  player_process.cpp
-  scripted_strategy.cpp
-  external_strategy.cpp
-  jam_game.cpp
-  rolling_horizon.cpp
-)
-target_link_libraries(jamsim_players PUBLIC jamsim_agents jamsim_kernel Boost::boost Threads::Threads spdlog::spdlog
-                      nlohmann_json::nlohmann_json
-                      PRIVATE jamsim_warnings)
+# The game, the planners and the strategies (no kernel), and apart from them the player
+# processes. Bottom up: players (roles, energy, schedules, the game's spec, the Strategy
+# interface) <- game (rules, ties) <- search (planners) <- strategies.
+jamsim_library(jamsim_players_core players schedule.cpp)
+target_link_libraries(jamsim_players_core PUBLIC jamsim_agents jamsim_step)
+
+jamsim_library(jamsim_players_game players/game game/jam_game.cpp)
+target_link_libraries(jamsim_players_game PUBLIC jamsim_players_core)
+
+jamsim_library(jamsim_players_search players/search search/rolling_horizon.cpp)
+target_link_libraries(jamsim_players_search PUBLIC jamsim_players_game Boost::boost
+                      Threads::Threads)
+
+jamsim_library(jamsim_players_strategies players/strategies strategies/scripted_strategy.cpp
+               strategies/external_strategy.cpp)
+target_link_libraries(jamsim_players_strategies PUBLIC jamsim_players_search
+                      nlohmann_json::nlohmann_json)
+
+# What a custom strategy links: the model and the planners, without the kernel.
+add_library(jamsim_players INTERFACE)
+set_target_properties(jamsim_players PROPERTIES EXPORT_NAME players)
+add_library(jamsim::players ALIAS jamsim_players)
+target_link_libraries(jamsim_players INTERFACE jamsim_players_strategies)
+
+# The plain baseline planner: the specification the real planner is checked against (tests) and
+# timed against (bench). Not installed.
+add_library(jamsim_baseline STATIC search/baseline_planner.cpp)
+target_link_libraries(jamsim_baseline PUBLIC jamsim_players_search PRIVATE jamsim_warnings)
+
+jamsim_library(jamsim_players_process players/process process/player_process.cpp)
+target_link_libraries(jamsim_players_process PUBLIC jamsim_players_core jamsim_agents_process
+                      spdlog::spdlog)

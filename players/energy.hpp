@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "sim/events.hpp"
+#include "sim/step.hpp"
 
 namespace jamsim {
 

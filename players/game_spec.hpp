@@ -8,6 +8,7 @@
 #include "agents/graph.hpp"
 #include "agents/link_model.hpp"
 #include "players/energy.hpp"
+#include "players/role.hpp"
 #include "players/schedule.hpp"
 
 namespace jamsim {

@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "sim/events.hpp"
+#include "sim/step.hpp"
 
 namespace jamsim {
 

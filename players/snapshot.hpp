@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "agents/consensus.hpp"
 #include "players/game_spec.hpp"
 
 namespace jamsim {

@@ -5,4 +5,4 @@ set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 "$top/scripts/setup.sh"
 "$top/scripts/build.sh" build -DJAMSIM_BUILD_TESTS=OFF -DJAMSIM_BUILD_BENCH=OFF >/dev/null
-exec "$top/build/sim/jamsim" run "$@"
+exec "$top/build/jamsim" run "$@"

@@ -1,68 +1,20 @@
 // The event kernel: an object (never a global), so a test can run many simulations side by side.
 // Time is an integer step; an event is ordered by its key (step, phase, sequence) only, never by
 // addresses or hashes, so the same scenario always delivers the same events in the same order.
+// The kernel knows no model type: payloads are type-erased and subscriptions are by type.
 #pragma once
 
 #include <cstdint>
-#include <queue>
-#include <stdexcept>
+#include <map>
 #include <string>
+#include <typeindex>
+#include <utility>
 #include <vector>
 
-#include "sim/events.hpp"
+#include "sim/event.hpp"
+#include "sim/process.hpp"
 
 namespace jamsim {
-
-// The phases of one step, MODEL.md section 5; their numeric order is their delivery order.
-enum class Phase : unsigned char {
-  attacker_decide = 1,
-  attacker_act = 2,
-  defender_decide = 3,
-  defender_act = 4,
-  settle = 5,
-  measure = 6,
-};
-
-using ProcessId = int;
-inline constexpr ProcessId kBroadcast = -1;
-
-// Ordering invariants:
-//  - keys compare lexicographically on (step, phase, seq);
-//  - seq is the kernel's counter at scheduling time, unique per kernel, so no two events tie;
-//  - an event scheduled while another is delivered gets a larger seq, so within one
-//    (step, phase) events run in the order they were scheduled (a causal, FIFO order);
-//  - an event may not be scheduled before the key being delivered (no time travel).
-struct EventKey {
-  Step step = 0;
-  Phase phase = Phase::attacker_decide;
-  std::uint64_t seq = 0;
-  friend bool operator<(const EventKey& a, const EventKey& b) {
-    if (a.step != b.step) return a.step < b.step;
-    if (a.phase != b.phase) return a.phase < b.phase;
-    return a.seq < b.seq;
-  }
-};
-
-struct Event {
-  EventKey key;
-  ProcessId source = kBroadcast;
-  ProcessId target = kBroadcast;  // kBroadcast: every subscriber of the payload's type
-  Payload payload;
-};
-
-class Kernel;
-
-// A process owns plain state and reacts to events; it reaches other processes only by events.
-class Process {
- public:
-  virtual ~Process() = default;
-  virtual std::string name() const = 0;
-  // Called once before the first event: schedule the first timers here.
-  virtual void start(Kernel&) {}
-  virtual void handle(const Event& event, Kernel& kernel) = 0;
-  // Called once after the last event (normal end or after an error).
-  virtual void finish(Kernel&) {}
-};
 
 class Kernel {
  public:
@@ -77,37 +29,45 @@ class Kernel {
   ProcessId add(Process& process);
   template <class T>
   void subscribe(ProcessId who) {
-    subscriptions_[Payload(T{}).index()].push_back(who);
+    subscriptions_[std::type_index(typeid(T))].push_back(who);
   }
 
-  void send(ProcessId from, ProcessId to, Step step, Phase phase, Payload payload);
-  void publish(ProcessId from, Step step, Phase phase, Payload payload) {
+  template <class T>
+  void send(ProcessId from, ProcessId to, Step step, PhaseRank phase, T payload) {
+    schedule(from, to, step, phase, std::any(std::move(payload)));
+  }
+  template <PhaseEnum P, class T>
+  void send(ProcessId from, ProcessId to, Step step, P phase, T payload) {
+    send(from, to, step, static_cast<PhaseRank>(phase), std::move(payload));
+  }
+  template <class P, class T>
+  void publish(ProcessId from, Step step, P phase, T payload) {
     send(from, kBroadcast, step, phase, std::move(payload));
   }
 
-  // Starts every process, delivers events in key order, then finishes every process.
+  // Starts every process, delivers events in key order, then finishes every process. If a
+  // start() or a handler throws, every process still finishes before the error goes on.
   void run();
 
   Step end_step() const { return end_step_; }
   Step now() const { return current_.step; }
-  Phase phase() const { return current_.phase; }
+  PhaseRank phase() const { return current_.phase; }
   std::uint64_t delivered() const { return delivered_; }
-  // Set when a handler threw: what it said. Processes read it in finish().
+  // Set when a start() or a handler threw: what it said. Processes read it in finish().
   const std::string& failure() const { return failure_; }
 
  private:
+  void schedule(ProcessId from, ProcessId to, Step step, PhaseRank phase, std::any payload);
+  void deliver(const Event& event);
+  void loop();
+  void finish_all();
   // Records the failure and lets every process finish before the exception goes on.
   void fail(std::string what);
-  struct Later {
-    bool operator()(const Event& a, const Event& b) const { return b.key < a.key; }
-  };
-  void deliver(const Event& event);
 
   Step end_step_;
   std::vector<Process*> processes_;
-  std::vector<std::vector<ProcessId>> subscriptions_ =
-      std::vector<std::vector<ProcessId>>(std::variant_size_v<Payload>);
-  std::priority_queue<Event, std::vector<Event>, Later> queue_;
+  std::map<std::type_index, std::vector<ProcessId>> subscriptions_;
+  std::vector<Event> queue_;  // a binary heap on Later
   std::uint64_t next_seq_ = 0;
   std::uint64_t delivered_ = 0;
   EventKey current_{};

@@ -1,26 +1,63 @@
 include(GoogleTest)
 
-# One binary per area keeps rebuilds small; all register with CTest.
-function(jamsim_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE jamsim_sim GTest::gtest GTest::gmock GTest::gtest_main jamsim_warnings)
+# One binary per source file; the folders mirror the source tree, and each test links the
+# smallest library it needs (so a test of the model cannot lean on the application).
+function(jamsim_test src)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main
+                                        jamsim_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE JAMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "JAMSIM_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+  set_property(GLOBAL APPEND PROPERTY JAMSIM_LISTED_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
 endfunction()
 
-file(GLOB JAMSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+jamsim_test(sim/test_kernel.cpp jamsim_kernel)
+
+jamsim_test(agents/test_mask.cpp jamsim_agents)
+jamsim_test(agents/test_graph.cpp jamsim_agents)
+jamsim_test(agents/test_consensus.cpp jamsim_agents)
+jamsim_test(agents/test_link_model.cpp jamsim_agents)
+jamsim_test(agents/test_connectivity.cpp jamsim_agents)
+
+jamsim_test(players/test_energy_schedule.cpp jamsim_players_core)
+jamsim_test(players/game/test_tie_break.cpp jamsim_players_game)
+# The seeded random scenarios of tests/support build a Scenario (app/scenario).
+jamsim_test(players/game/test_disagreement_bound.cpp jamsim_players_game jamsim_scenario)
+jamsim_test(players/search/test_planner.cpp jamsim_players_search)
+jamsim_test(players/search/test_planner_paper_equations.cpp jamsim_players_search jamsim_scenario)
+jamsim_test(players/search/test_baseline_planner.cpp jamsim_baseline jamsim_bench_cases
+            jamsim_scenario)
+jamsim_test(players/process/test_player_process.cpp jamsim_run jamsim_version)
+
+jamsim_test(app/scenario/test_scenario_loader.cpp jamsim_scenario)
+jamsim_test(app/scenario/test_scenario_errors.cpp jamsim_scenario)
+jamsim_test(app/cosim/test_cosim.cpp jamsim_run)
+jamsim_test(app/run/test_golden_traces.cpp jamsim_run)
+jamsim_test(app/run/test_plots.cpp jamsim_run)
+jamsim_test(app/run/test_planner_properties.cpp jamsim_run)
+jamsim_test(app/analyze/test_analysis.cpp jamsim_analyze jamsim_cli)
+jamsim_test(app/cli/test_commands.cpp jamsim_cli)
+
+# A test file not listed above still builds and runs (against the whole application), so a new
+# test is never silently skipped; list it above with its smallest library.
+file(GLOB_RECURSE JAMSIM_TEST_SOURCES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+     ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+get_property(listed GLOBAL PROPERTY JAMSIM_LISTED_TESTS)
 foreach(src ${JAMSIM_TEST_SOURCES})
-  get_filename_component(name ${src} NAME_WE)
-  jamsim_test(${name} ${src})
+  if(NOT ${CMAKE_CURRENT_SOURCE_DIR}/${src} IN_LIST listed)
+    jamsim_test(${src} jamsim_cli jamsim_version)
+  endif()
 endforeach()
 
-# The plain baseline planner of bench/ checks the real one. bench/ is added after tests/ (or not
-# at all, without Google Benchmark), so whichever comes first defines the library.
-if(NOT TARGET jamsim_baseline)
-  add_library(jamsim_baseline ${CMAKE_SOURCE_DIR}/bench/baseline_planner.cpp)
-  target_link_libraries(jamsim_baseline PUBLIC jamsim_players PRIVATE jamsim_warnings)
-endif()
-target_link_libraries(test_baseline_planner PRIVATE jamsim_baseline)
+add_subdirectory(layering)
+
+# The installed package builds a custom strategy in a project of its own.
+add_test(NAME Install.ScratchProjectBuildsAStrategyAgainstTheInstalledPackage
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(Install.ScratchProjectBuildsAStrategyAgainstTheInstalledPackage
+                     PROPERTIES TIMEOUT 300)
 
 # Formatting is part of the suite where clang-format is installed (scripts/setup.sh installs it).
 find_program(JAMSIM_CLANG_FORMAT NAMES clang-format-14 clang-format)

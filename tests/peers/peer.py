@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""A co-simulation peer for tests/test_cosim.cpp: plays a role well or misbehaves on purpose.
+"""A co-simulation peer for tests/app/cosim/test_cosim.cpp: plays a role well or misbehaves on purpose.
 
     peer.py ENDPOINT ROLE BEHAVIOUR [--script JSON] [--count N] [--delay S] [--protocol V]
 

@@ -8,7 +8,7 @@
 #include <random>
 #include <string>
 
-#include "sim/scenario.hpp"
+#include "app/scenario/scenario.hpp"
 
 namespace jamsim::testing {
 

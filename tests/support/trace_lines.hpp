@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/line_writer.hpp"
-#include "sim/simulation.hpp"
+#include "app/run/simulation.hpp"
+#include "app/trace/line_writer.hpp"
 
 namespace jamsim::testing {
 

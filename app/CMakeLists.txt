@@ -1,0 +1,32 @@
+# The application, one folder per concern, bottom up: errors <- scenario <- cosim <- trace
+# (the recorder) <- run <- analyze <- cli (the subcommands and the `jamsim` executable).
+configure_file(cli/version.hpp.in ${CMAKE_BINARY_DIR}/generated/app/version.hpp @ONLY)
+add_library(jamsim_version INTERFACE)
+target_include_directories(jamsim_version INTERFACE $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
+
+jamsim_library(jamsim_errors app/errors)
+
+jamsim_library(jamsim_scenario app/scenario scenario/scenario_loader.cpp)
+target_link_libraries(jamsim_scenario PUBLIC jamsim_players jamsim_errors PRIVATE yaml-cpp)
+
+jamsim_library(jamsim_cosim app/cosim cosim/peer_link.cpp cosim/cosim_session.cpp
+               cosim/external_swarm.cpp)
+target_link_libraries(jamsim_cosim PUBLIC jamsim_scenario jamsim_agents_process Boost::boost
+                      nlohmann_json::nlohmann_json Threads::Threads)
+
+jamsim_library(jamsim_trace app/trace trace/recorder.cpp)
+target_link_libraries(jamsim_trace PUBLIC jamsim_cosim jamsim_players_process
+                      nlohmann_json::nlohmann_json fmt::fmt PRIVATE jamsim_version)
+
+jamsim_library(jamsim_run app/run run/simulation.cpp)
+target_link_libraries(jamsim_run PUBLIC jamsim_trace spdlog::spdlog)
+
+jamsim_library(jamsim_analyze app/analyze analyze/analyze.cpp)
+target_link_libraries(jamsim_analyze PUBLIC jamsim_trace PRIVATE fmt::fmt)
+
+jamsim_library(jamsim_cli app/cli cli/commands.cpp cli/trace_command.cpp)
+target_link_libraries(jamsim_cli PUBLIC jamsim_run jamsim_analyze PRIVATE fmt::fmt)
+
+add_executable(jamsim cli/main.cpp)
+set_target_properties(jamsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_link_libraries(jamsim PRIVATE jamsim_cli jamsim_version CLI11::CLI11 jamsim_warnings)

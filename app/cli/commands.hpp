@@ -1,0 +1,39 @@
+// The jamsim subcommands, as functions the command line (app/cli/main.cpp) and tests call. Each
+// returns the process exit status: 0 ok, 2 bad input, 1 internal error.
+#pragma once
+
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "app/errors/exit_status.hpp"
+#include "sim/step.hpp"
+
+namespace jamsim {
+
+struct RunCommand {
+  std::string scenario;
+  std::string trace;  // empty: <scenario name>.trace.jsonl; "-": standard output
+  bool no_trace = false;
+  std::string series;  // empty: none
+  std::optional<Step> steps;
+  bool timings = false;
+  int verbosity = 0;  // -1 quiet, 0 normal, 1 verbose
+  std::string command_line;
+};
+int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err);
+
+int validate_command(const std::string& scenario, std::ostream& out, std::ostream& err);
+
+struct TraceCommand {
+  std::string file;
+  std::vector<std::string> types;
+  std::optional<std::string> player;
+  std::optional<Step> from;
+  std::optional<Step> to;
+  bool summary = false;
+};
+int trace_command(const TraceCommand& cmd, std::ostream& out, std::ostream& err);
+
+}  // namespace jamsim

@@ -1,0 +1,89 @@
+// The jamsim command line: run, validate, trace, analyze.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "app/analyze/analyze.hpp"
+#include "app/cli/commands.hpp"
+#include "app/version.hpp"
+
+int main(int argc, char** argv) {
+  std::string command_line;
+  for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
+
+  CLI::App app{"jamsim: a discrete-event co-simulator of a jammed wireless swarm"};
+  app.set_version_flag("--version", jamsim::kVersion);
+  app.require_subcommand(1);
+
+  jamsim::RunCommand run;
+  run.command_line = command_line;
+  std::int64_t steps = 0;
+  bool quiet = false;
+  bool verbose = false;
+  auto* run_cmd = app.add_subcommand("run", "run a scenario and write its trace");
+  run_cmd->add_option("scenario", run.scenario, "scenario YAML file")->required();
+  run_cmd->add_option("--trace", run.trace,
+                      "trace file (JSON Lines; default <name>.trace.jsonl, - for stdout)");
+  run_cmd->add_flag("--no-trace", run.no_trace, "write no trace");
+  run_cmd->add_option("--series", run.series, "CSV series file, one row per step");
+  auto* steps_opt =
+      run_cmd->add_option("--steps", steps, "number of steps (overrides the scenario)");
+  run_cmd->add_flag("--timings", run.timings,
+                    "record wall time of each decision (traces then differ)");
+  run_cmd->add_flag("-q,--quiet", quiet, "print nothing but errors");
+  run_cmd->add_flag("-v,--verbose", verbose, "print more");
+
+  std::string validate_path;
+  auto* validate_cmd = app.add_subcommand("validate", "check a scenario without running it");
+  validate_cmd->add_option("scenario", validate_path, "scenario YAML file")->required();
+
+  jamsim::TraceCommand trace;
+  std::int64_t from = 0;
+  std::int64_t to = 0;
+  std::string player;
+  auto* trace_cmd = app.add_subcommand("trace", "filter or summarise a trace");
+  trace_cmd->add_option("file", trace.file, "trace file")->required();
+  trace_cmd->add_option("--type", trace.types, "event types to keep (repeatable)");
+  auto* player_opt = trace_cmd->add_option("--player", player, "attacker or defender")
+                         ->check(CLI::IsMember({"attacker", "defender"}));
+  auto* from_opt = trace_cmd->add_option("--from", from, "first step to keep");
+  auto* to_opt = trace_cmd->add_option("--to", to, "last step to keep");
+  trace_cmd->add_flag("--summary", trace.summary, "decision counts, energy, waste and clusters");
+
+  jamsim::AnalyzeCommand analyze;
+  auto* analyze_cmd =
+      app.add_subcommand("analyze", "relate a scenario, and a run's trace, to the paper's theory");
+  analyze_cmd->add_option("scenario", analyze.scenario, "scenario YAML file")->required();
+  analyze_cmd->add_option("--trace", analyze.trace, "trace of a run of this scenario (JSON Lines)");
+  analyze_cmd->add_flag("--json", analyze.json, "print a JSON document instead of the report");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : jamsim::kExitBadInput;
+  }
+
+  try {
+    if (*run_cmd) {
+      if (*steps_opt) run.steps = steps;
+      run.verbosity = quiet ? -1 : (verbose ? 1 : 0);
+      return jamsim::run_command(run, std::cout, std::cerr);
+    }
+    if (*validate_cmd) return jamsim::validate_command(validate_path, std::cout, std::cerr);
+    if (*trace_cmd) {
+      if (*player_opt) trace.player = player;
+      if (*from_opt) trace.from = from;
+      if (*to_opt) trace.to = to;
+      return jamsim::trace_command(trace, std::cout, std::cerr);
+    }
+    if (*analyze_cmd) return jamsim::analyze_command(analyze, std::cout, std::cerr);
+  } catch (const std::exception& e) {
+    std::cerr << "jamsim: internal error: " << e.what() << "\n";
+    return jamsim::kExitInternal;
+  } catch (...) {
+    std::cerr << "jamsim: internal error: an exception that is not a std::exception\n";
+    return jamsim::kExitInternal;
+  }
+  return jamsim::kExitBadInput;
+}

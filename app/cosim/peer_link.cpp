@@ -1,0 +1,611 @@
+#include "app/cosim/peer_link.hpp"
+
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+#include <sys/socket.h>
+
+#include <algorithm>
+#include <array>
+#include <utility>  // before Asio: Boost 1.74's awaitable.hpp uses std::exchange unincluded
+
+#include <boost/asio.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
+#include <thread>
+
+#include "players/strategies/external_strategy.hpp"
+
+namespace jamsim {
+namespace {
+
+namespace asio = boost::asio;
+using Proto = asio::generic::stream_protocol;
+using Socket = Proto::socket;
+using Acceptor = asio::basic_socket_acceptor<Proto>;
+using Clock = PeerChannel::Clock;
+using Json = nlohmann::ordered_json;
+using ErrorCode = boost::system::error_code;
+
+constexpr std::size_t kChunk = 64 * 1024;
+const std::string kLineTooLong =
+    "sent a line longer than 1 MiB (" + std::to_string(kMaxPeerLine) + " bytes) without a newline";
+
+std::string seconds_text(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g s", s);
+  return buf;
+}
+
+// One asynchronous operation's outcome. Shared with its handler, so a handler that runs late
+// (after a cancel) never writes into a dead frame.
+struct Op {
+  bool done = false;
+  ErrorCode ec;
+  std::size_t bytes = 0;
+};
+
+// Runs handlers until the operation is done or the deadline passes; true when done.
+bool run_until(asio::io_context& io, const Op& op, Clock::time_point deadline) {
+  while (!op.done) {
+    if (Clock::now() >= deadline) return false;
+    if (io.stopped()) io.restart();
+    if (io.run_one_until(deadline) == 0 && io.stopped() && !op.done && Clock::now() < deadline)
+      return false;  // nothing left to run: the operation cannot finish
+  }
+  return true;
+}
+
+// The next non-blank line in `buf` (its newline and a trailing CR removed), taken out of it.
+std::optional<std::string> take_line(std::string& buf) {
+  for (;;) {
+    const std::size_t nl = buf.find('\n');
+    if (nl == std::string::npos) return std::nullopt;
+    std::string line = buf.substr(0, nl);
+    buf.erase(0, nl + 1);
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") != std::string::npos) return line;
+  }
+}
+
+// Writes what it can without waiting: for the last word to a peer that may not be reading.
+void write_now(Socket& socket, const std::string& line) {
+  if (line.empty()) return;
+  const std::string data = line + "\n";
+  ErrorCode ec;
+  socket.non_blocking(true, ec);
+  std::size_t at = 0;
+  while (!ec && at < data.size())
+    at += socket.write_some(asio::buffer(data.data() + at, data.size() - at), ec);
+}
+
+void close_socket(Socket& socket) {
+  ErrorCode ec;
+  socket.shutdown(asio::socket_base::shutdown_both, ec);
+  socket.close(ec);
+}
+
+std::string error_line(const std::string& message) {
+  Json j;
+  j["type"] = "error";
+  j["message"] = message;
+  j["fatal"] = true;
+  return j.dump();
+}
+
+class Link final : public PeerChannel {
+ public:
+  Link(asio::io_context& io, std::string role) : io_(io), role_(std::move(role)) {}
+  ~Link() override {
+    if (socket_) close_socket(*socket_);
+  }
+
+  const std::string& role() const override { return role_; }
+  bool open() const override { return socket_.has_value(); }
+  const std::string& closed_reason() const override { return reason_; }
+
+  void adopt(Socket socket, std::string buffered) {
+    socket_.emplace(std::move(socket));
+    inbuf_ = std::move(buffered);
+    reason_.clear();
+  }
+
+  void send_line(const std::string& line, Clock::time_point deadline) override {
+    if (!socket_) throw PeerError(label() + ": not connected: " + reason_, true);
+    const auto op = std::make_shared<Op>();
+    const auto data = std::make_shared<std::string>(line + "\n");
+    asio::async_write(*socket_, asio::buffer(*data),
+                      [op, data](const ErrorCode& ec, std::size_t n) {
+                        op->done = true;
+                        op->ec = ec;
+                        op->bytes = n;
+                      });
+    if (!run_until(io_, *op, deadline)) {
+      // Part of the line may be out: unless the write just made it, the stream is out of step.
+      if (!abandon(*op) || op->ec)
+        broken(label() + ": timed out writing to the peer (it is not reading)");
+    }
+    if (op->ec) broken(label() + ": cannot write to the peer: " + op->ec.message());
+  }
+
+  std::string receive_line(Clock::time_point deadline) override {
+    for (;;) {
+      if (auto line = take_line(inbuf_)) {
+        if (line->size() > kMaxPeerLine) broken(label() + ": " + kLineTooLong);
+        return std::move(*line);
+      }
+      if (inbuf_.size() > kMaxPeerLine) broken(label() + ": " + kLineTooLong);
+      if (!socket_) throw PeerError(label() + ": not connected: " + reason_, true);
+      const auto op = std::make_shared<Op>();
+      const auto chunk = std::make_shared<std::array<char, kChunk>>();
+      socket_->async_read_some(asio::buffer(*chunk),
+                               [op, chunk](const ErrorCode& ec, std::size_t n) {
+                                 op->done = true;
+                                 op->ec = ec;
+                                 op->bytes = n;
+                               });
+      if (!run_until(io_, *op, deadline)) {
+        if (!abandon(*op))
+          broken(label() + ": the connection could not be cancelled after a timeout");
+        // Bytes that arrived as the read was cancelled are kept, and a line they complete is
+        // still on time; otherwise whole lines only were consumed, so the stream stays in step
+        // and a late reply can be read (and skipped) later.
+        if (!op->ec) inbuf_.append(chunk->data(), op->bytes);
+        if (inbuf_.find('\n') == std::string::npos || inbuf_.find('\n') > kMaxPeerLine)
+          throw PeerError(label() + ": timed out: no reply within the reply_timeout", false);
+        continue;
+      }
+      if (op->ec == asio::error::eof) broken(label() + ": closed the connection");
+      if (op->ec) broken(label() + ": the connection failed: " + op->ec.message());
+      inbuf_.append(chunk->data(), op->bytes);
+    }
+  }
+
+  void close(const std::string& reason, const std::string& last_line) override {
+    if (!socket_) return;
+    write_now(*socket_, last_line);
+    close_socket(*socket_);
+    socket_.reset();
+    inbuf_.clear();
+    reason_ = reason;
+  }
+
+ private:
+  std::string label() const { return peer_label(role_); }
+
+  [[noreturn]] void broken(const std::string& what) {
+    close(what, error_line(what));
+    throw PeerError(what, true);
+  }
+
+  // Cancels an operation past its deadline and lets its handler run, so nothing of it is left
+  // pending (its outcome is then in `op`: it may have finished after all). False when even that
+  // did not happen and the socket had to go.
+  bool abandon(const Op& op) {
+    ErrorCode ec;
+    socket_->cancel(ec);
+    if (run_until(io_, op, Clock::now() + std::chrono::seconds(1))) return true;
+    close_socket(*socket_);
+    run_until(io_, op, Clock::now() + std::chrono::seconds(1));
+    return false;
+  }
+
+  asio::io_context& io_;
+  std::string role_;
+  std::optional<Socket> socket_;
+  std::string inbuf_;
+  std::string reason_ = "it never joined";
+};
+
+}  // namespace
+
+PeerEndpoint PeerEndpoint::parse(const std::string& text) {
+  PeerEndpoint ep;
+  ep.text = text;
+  const std::string tcp = "tcp://";
+  const std::string local = "unix:";
+  if (text.rfind(tcp, 0) == 0) {
+    const std::string rest = text.substr(tcp.size());
+    const std::size_t colon = rest.rfind(':');
+    if (colon == std::string::npos || colon == 0)
+      throw std::invalid_argument("expected tcp://HOST:PORT, got '" + text + "'");
+    ep.kind = Kind::tcp;
+    ep.host = rest.substr(0, colon);
+    if (ep.host.size() >= 2 && ep.host.front() == '[' && ep.host.back() == ']')
+      ep.host = ep.host.substr(1, ep.host.size() - 2);
+    const std::string port = rest.substr(colon + 1);
+    int p = 0;
+    const bool digits =
+        !port.empty() && port.size() <= 5 &&
+        std::all_of(port.begin(), port.end(), [](char c) { return c >= '0' && c <= '9'; });
+    if (digits) p = std::stoi(port);
+    if (!digits || p < 1 || p > 65535)
+      throw std::invalid_argument("the port of '" + text + "' must be an integer in 1..65535");
+    ep.port = static_cast<std::uint16_t>(p);
+    return ep;
+  }
+  if (text.rfind(local, 0) == 0 && text.size() > local.size()) {
+    ep.kind = Kind::unix_socket;
+    ep.path = text.substr(local.size());
+    return ep;
+  }
+  throw std::invalid_argument("expected \"tcp://127.0.0.1:PORT\" or \"unix:PATH\", got '" + text +
+                              "'");
+}
+
+struct PeerHub::Impl {
+  struct Expected {
+    std::string role;
+    std::string endpoint;
+    double join_timeout = 0;
+    double reply_timeout = 0;
+    bool abort = true;
+    std::string welcome;
+    std::unique_ptr<Link> link;
+    Clock::time_point deadline{};
+    bool resolved = false;
+    PeerJoin result;
+  };
+  struct Listener {
+    std::string endpoint;
+    std::optional<Acceptor> acceptor;
+    bool tcp = false;
+    std::string created_path;  // a Unix socket file to remove at the end
+  };
+  // A connection that has not said hello yet.
+  struct Pending {
+    explicit Pending(Socket s, std::size_t l) : socket(std::move(s)), listener(l) {}
+    Socket socket;
+    std::size_t listener;
+    std::string buf;
+    bool live = true;
+  };
+
+  // Declared first so it is destroyed last: sockets need it while they close.
+  asio::io_context io;
+  std::vector<Expected> expected;
+  std::vector<Listener> listeners;
+  std::vector<std::unique_ptr<Pending>> pending;
+  std::vector<std::string> refused;  // connections turned away without blame on a peer
+  bool accepting = false;
+
+  void fail(Expected& e, const std::string& why) {
+    if (e.resolved) return;
+    e.resolved = true;
+    e.result.joined = false;
+    e.result.reason = peer_label(e.role) + ": " + why;
+  }
+
+  bool stop_now() const {
+    bool all = true;
+    for (const Expected& e : expected) {
+      if (e.resolved && !e.result.joined && e.abort) return true;
+      all = all && e.resolved;
+    }
+    return all;
+  }
+
+  void listen(std::size_t li) {
+    Listener& l = listeners[li];
+    try {
+      const PeerEndpoint ep = PeerEndpoint::parse(l.endpoint);
+      Acceptor acc(io);
+      if (ep.kind == PeerEndpoint::Kind::tcp) {
+        l.tcp = true;
+        ErrorCode ec;
+        const asio::ip::address addr = ep.host == "localhost"
+                                           ? asio::ip::address(asio::ip::address_v4::loopback())
+                                           : asio::ip::make_address(ep.host, ec);
+        if (ec) throw std::runtime_error("the host must be an IP address or localhost");
+        const Proto::endpoint where{asio::ip::tcp::endpoint(addr, ep.port)};
+        acc.open(where.protocol());
+        acc.set_option(asio::socket_base::reuse_address(true));
+        acc.bind(where);
+      } else {
+        namespace fs = std::filesystem;
+        std::error_code fec;
+        const fs::file_status st = fs::symlink_status(ep.path, fec);
+        // A socket file left by an earlier run would make bind fail; anything else is not ours.
+        if (fs::is_socket(st))
+          fs::remove(ep.path, fec);
+        else if (fs::exists(st))
+          throw std::runtime_error(ep.path + " exists and is not a socket");
+        const Proto::endpoint where{asio::local::stream_protocol::endpoint(ep.path)};
+        acc.open(where.protocol());
+        acc.bind(where);
+        l.created_path = ep.path;
+      }
+      acc.listen();
+      l.acceptor.emplace(std::move(acc));
+    } catch (const std::exception& err) {
+      for (Expected& e : expected)
+        if (e.endpoint == l.endpoint) fail(e, "cannot listen on " + l.endpoint + ": " + err.what());
+    }
+  }
+
+  void accept(std::size_t li) {
+    if (!accepting || !listeners[li].acceptor) return;
+    listeners[li].acceptor->async_accept([this, li](const ErrorCode& ec, Socket socket) {
+      if (!accepting) return;
+      if (!ec) {
+        if (listeners[li].tcp) {
+          const int one = 1;
+          ::setsockopt(socket.native_handle(), IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+        }
+        pending.push_back(std::make_unique<Pending>(std::move(socket), li));
+        read_hello(pending.size() - 1);
+      }
+      if (ec != asio::error::operation_aborted) accept(li);
+    });
+  }
+
+  void read_hello(std::size_t pi) {
+    const auto chunk = std::make_shared<std::array<char, kChunk>>();
+    pending[pi]->socket.async_read_some(asio::buffer(*chunk), [this, pi, chunk](const ErrorCode& ec,
+                                                                                std::size_t n) {
+      Pending& p = *pending[pi];
+      if (!p.live || !accepting) return;
+      if (ec) {
+        refuse(p, nullptr,
+               ec == asio::error::eof ? "a connection closed before saying hello"
+                                      : "a connection failed before its hello: " + ec.message());
+        return;
+      }
+      p.buf.append(chunk->data(), n);
+      if (auto line = take_line(p.buf)) {
+        hello(p, *line);
+      } else if (p.buf.size() > kMaxPeerLine) {
+        refuse(p, only_role_at(p.listener), "hello: " + kLineTooLong);
+      } else {
+        read_hello(pi);
+      }
+    });
+  }
+
+  // The peer a connection must be when its endpoint serves a single pending peer.
+  Expected* only_role_at(std::size_t li) {
+    Expected* found = nullptr;
+    for (Expected& e : expected) {
+      if (e.endpoint != listeners[li].endpoint || e.resolved) continue;
+      if (found != nullptr) return nullptr;
+      found = &e;
+    }
+    return found;
+  }
+
+  // Turns a connection away; blames `who` (its join fails) when the connection is known to be it.
+  void refuse(Pending& p, Expected* who, const std::string& why) {
+    p.live = false;
+    write_now(p.socket, error_line(why));
+    close_socket(p.socket);
+    if (who != nullptr)
+      fail(*who, why);
+    else
+      refused.push_back(why + " (at " + listeners[p.listener].endpoint + ")");
+  }
+
+  void hello(Pending& p, const std::string& line) {
+    const std::string& where = listeners[p.listener].endpoint;
+    Json j;
+    try {
+      j = Json::parse(line);
+    } catch (const Json::exception& err) {
+      refuse(p, only_role_at(p.listener),
+             "hello: malformed JSON (" + printable(err.what(), 120) + ") in the line \"" +
+                 printable(line, 80) + "\"");
+      return;
+    }
+    if (!j.is_object()) {
+      refuse(p, only_role_at(p.listener), "hello: expected a JSON object");
+      return;
+    }
+    // Who it says it is first, so that any later fault is blamed on the right peer. A hello in
+    // the name of a peer that is not waiting here blames no one: the real peer may still come.
+    Expected* who = only_role_at(p.listener);
+    const auto role = j.find("role");
+    if (role != j.end() && role->is_string()) {
+      const std::string said = role->get<std::string>();
+      Expected* named = nullptr;
+      const Expected* done = nullptr;
+      for (Expected& e : expected)
+        if (e.endpoint == where && e.role == said) {
+          if (e.resolved)
+            done = &e;
+          else
+            named = &e;
+        }
+      if (done != nullptr) {
+        refuse(p, nullptr,
+               "hello.role: the " + printable(said, 20) + " peer has already " +
+                   (done->result.joined ? "joined" : "failed to join"));
+        return;
+      }
+      if (named == nullptr) {
+        std::string roles;
+        for (const Expected& e : expected)
+          if (e.endpoint == where && !e.resolved) roles += (roles.empty() ? "" : " or ") + e.role;
+        refuse(p, nullptr,
+               "hello.role: expected " + (roles.empty() ? std::string("no one") : roles) + " at " +
+                   where + ", got \"" + printable(said, 40) + "\"");
+        return;
+      }
+      who = named;
+    }
+    const auto type = j.find("type");
+    if (type != j.end() && *type == "error") {
+      const auto msg = j.find("message");
+      refuse(p, who,
+             "reported an error instead of a hello: " +
+                 (msg != j.end() && msg->is_string() ? printable(msg->get<std::string>(), 300)
+                                                     : std::string("(no message)")));
+      return;
+    }
+    if (type == j.end() || *type != "hello") {
+      refuse(p, who, "hello.type: expected \"hello\" (the first message)");
+      return;
+    }
+    for (const auto& item : j.items())
+      if (item.key() != "type" && item.key() != "protocol" && item.key() != "role" &&
+          item.key() != "name") {
+        refuse(p, who,
+               "hello." + printable(item.key(), 40) +
+                   ": unknown key (expected one of: type, protocol, role, name)");
+        return;
+      }
+    const auto protocol = j.find("protocol");
+    if (protocol == j.end()) {
+      refuse(p, who,
+             "hello.protocol: required key is missing (jamsim speaks protocol " +
+                 std::to_string(kProtocolVersion) + ")");
+      return;
+    }
+    if (!protocol->is_number_integer() || protocol->get<std::int64_t>() != kProtocolVersion) {
+      refuse(p, who,
+             "hello.protocol: jamsim speaks protocol " + std::to_string(kProtocolVersion) +
+                 ", the peer asked for " + printable(protocol->dump(), 40));
+      return;
+    }
+    if (role == j.end() || !role->is_string()) {
+      refuse(p, who, "hello.role: required: attacker, defender or swarm");
+      return;
+    }
+    std::string name;
+    if (const auto nm = j.find("name"); nm != j.end()) {
+      if (!nm->is_string()) {
+        refuse(p, who, "hello.name: expected a string");
+        return;
+      }
+      name = printable(nm->get<std::string>(), 100);
+    }
+    p.live = false;
+    who->resolved = true;
+    who->result.joined = true;
+    who->result.name = name;
+    who->link->adopt(std::move(p.socket), std::move(p.buf));
+  }
+
+  void join() {
+    const Clock::time_point start = Clock::now();
+    for (Expected& e : expected) e.deadline = start + timeout_duration(e.join_timeout);
+    accepting = true;
+    for (std::size_t li = 0; li < listeners.size(); ++li) {
+      listen(li);
+      accept(li);
+    }
+    while (!stop_now()) {
+      Clock::time_point next = Clock::time_point::max();
+      for (const Expected& e : expected)
+        if (!e.resolved) next = std::min(next, e.deadline);
+      if (Clock::now() >= next) {
+        for (Expected& e : expected) {
+          if (e.resolved || Clock::now() < e.deadline) continue;
+          std::string why = "did not join within " + seconds_text(e.join_timeout) +
+                            " (join_timeout) at " + e.endpoint;
+          if (!refused.empty()) why += "; turned away there: " + refused.back();
+          fail(e, why);
+        }
+        continue;
+      }
+      if (io.stopped()) io.restart();
+      // Nothing to wait on (every listener failed): sleep rather than spin to the deadline.
+      if (io.run_one_until(next) == 0 && io.stopped())
+        std::this_thread::sleep_until(std::min(next, Clock::now() + std::chrono::milliseconds(10)));
+    }
+    accepting = false;
+    for (Listener& l : listeners)
+      if (l.acceptor) {
+        ErrorCode ec;
+        l.acceptor->close(ec);
+      }
+    for (auto& p : pending)
+      if (p->live) {
+        p->live = false;
+        write_now(p->socket, error_line("the run did not admit this connection"));
+        close_socket(p->socket);
+      }
+    io.restart();
+    io.poll();
+    for (Expected& e : expected)
+      if (!e.resolved) fail(e, "not admitted: the join stopped when another peer failed");
+    if (stop_now() && std::any_of(expected.begin(), expected.end(),
+                                  [](const Expected& e) { return !e.result.joined && e.abort; }))
+      return;
+    for (Expected& e : expected) {
+      if (!e.result.joined) continue;
+      try {
+        e.link->send_line(e.welcome, deadline_after(e.reply_timeout));
+      } catch (const PeerError& err) {
+        e.result.joined = false;
+        e.result.reason = err.what();
+      }
+    }
+  }
+};
+
+PeerHub::PeerHub() : impl_(std::make_unique<Impl>()) {}
+
+PeerHub::~PeerHub() {
+  try {
+    shutdown("");
+  } catch (...) {
+    // Closing is best effort; a destructor must not throw.
+  }
+}
+
+PeerChannel& PeerHub::expect(const std::string& role, const std::string& endpoint,
+                             double join_timeout, double reply_timeout, bool abort_on_failure,
+                             std::string welcome) {
+  Impl::Expected e;
+  e.role = role;
+  e.endpoint = endpoint;
+  e.join_timeout = join_timeout;
+  e.reply_timeout = reply_timeout;
+  e.abort = abort_on_failure;
+  e.welcome = std::move(welcome);
+  e.link = std::make_unique<Link>(impl_->io, role);
+  PeerChannel& channel = *e.link;
+  impl_->expected.push_back(std::move(e));
+  const bool known = std::any_of(impl_->listeners.begin(), impl_->listeners.end(),
+                                 [&](const Impl::Listener& l) { return l.endpoint == endpoint; });
+  if (!known) impl_->listeners.push_back(Impl::Listener{endpoint, std::nullopt, false, ""});
+  return channel;
+}
+
+void PeerHub::join() {
+  impl_->join();
+}
+
+const PeerJoin& PeerHub::result(const std::string& role) const {
+  for (const Impl::Expected& e : impl_->expected)
+    if (e.role == role) return e.result;
+  throw std::logic_error("no peer " + role + " is expected");
+}
+
+void PeerHub::shutdown(const std::string& last_line) {
+  for (Impl::Expected& e : impl_->expected) e.link->close("the run ended", last_line);
+  impl_->accepting = false;
+  for (Impl::Listener& l : impl_->listeners) {
+    if (l.acceptor) {
+      ErrorCode ec;
+      l.acceptor->close(ec);
+      l.acceptor.reset();
+    }
+    if (!l.created_path.empty()) {
+      std::error_code fec;
+      if (std::filesystem::is_socket(std::filesystem::symlink_status(l.created_path, fec)))
+        std::filesystem::remove(l.created_path, fec);
+      l.created_path.clear();
+    }
+  }
+  for (auto& p : impl_->pending)
+    if (p->live) {
+      p->live = false;
+      close_socket(p->socket);
+    }
+  impl_->io.restart();
+  impl_->io.poll();
+}
+
+}  // namespace jamsim

@@ -1,0 +1,75 @@
+// A validated, immutable description of one run, loaded once from YAML (docs/scenario.md).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "agents/consensus.hpp"
+#include "players/game_spec.hpp"
+#include "players/search/planner_options.hpp"
+
+namespace jamsim {
+
+enum class StrategyKind { none, scripted, rolling_horizon, external };
+
+const char* to_string(StrategyKind kind);
+
+// Where an external process connects and how long jamsim waits for it (docs/protocol.md).
+struct ExternalPeerConfig {
+  std::string endpoint;        // "tcp://HOST:PORT" or "unix:PATH"; jamsim listens there
+  double join_timeout = 10.0;  // seconds from the start of the run to the peer's hello
+  double reply_timeout = 5.0;  // seconds for each reply (and each write) during the run
+  enum class OnError { abort, fallback };
+  // abort: the first peer error ends the run; fallback: the player goes on with `fallback`.
+  OnError on_error = OnError::abort;
+  enum class Fallback { none, rolling_horizon };
+  Fallback fallback = Fallback::none;
+};
+
+const char* to_string(ExternalPeerConfig::Fallback fallback);
+
+struct PlayerConfig {
+  StrategyKind strategy = StrategyKind::none;
+  ExternalPeerConfig external;  // strategy external only
+  // Scripted actions as edge masks (node mode: node masks with the edges they jam filled in),
+  // ascending by step, at most one per step; unlisted steps do nothing.
+  std::vector<std::pair<Step, Action>> script;
+};
+
+using PlannerConfig = PlannerOptions;
+
+struct SummaryConfig {
+  Step window = 0;          // 0: max(lcm(T^A, T^D), 10) (MODEL.md section 9)
+  double cluster_tol = -1;  // < 0: 1e-6 * (1 + largest pairwise distance in X[0])
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string path;  // as given on the command line
+  std::string text;  // the file's bytes, hashed into the trace header
+  Step steps = 0;
+  std::vector<std::string> agent_names;  // empty when agents were given as a count
+  State x0;
+  // Graph, link model, utility, mode, costs, energies, schedules and horizons.
+  std::shared_ptr<const GameSpec> game;
+  enum class Dynamics { consensus, external };
+  Dynamics dynamics = Dynamics::consensus;
+  ExternalPeerConfig swarm_peer;  // dynamics external only; on_error is always abort
+  PlayerConfig attacker;
+  PlayerConfig defender;
+  PlannerConfig planner;
+  SummaryConfig summary;
+  std::vector<std::string> warnings;  // e.g. kappa < rho, strong cost <= normal cost
+
+  const PlayerConfig& player(Role r) const { return r == Role::attacker ? attacker : defender; }
+};
+
+// Both throw InputError (file, line, column, key) on any problem; nothing is half-loaded.
+Scenario load_scenario(const std::string& path);
+Scenario parse_scenario(const std::string& text, const std::string& path);
+
+}  // namespace jamsim

@@ -1,0 +1,327 @@
+#include "app/trace/recorder.hpp"
+
+#include <fmt/format.h>
+#include <boost/uuid/detail/sha1.hpp>
+
+#include <nlohmann/json.hpp>
+#include <numeric>
+
+#include "agents/clustering.hpp"
+#include "app/version.hpp"
+
+namespace jamsim {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json edge_list(Mask m) {
+  return Json(mask_to_list(m));
+}
+
+Json state_json(const State& x) {
+  Json out = Json::array();
+  for (Eigen::Index i = 0; i < x.rows(); ++i) {
+    if (x.cols() == 1) {
+      out.push_back(x(i, 0));
+    } else {
+      Json row = Json::array();
+      for (Eigen::Index c = 0; c < x.cols(); ++c) row.push_back(x(i, c));
+      out.push_back(row);
+    }
+  }
+  return out;
+}
+
+Json action_json(Role who, Step k, const Action& a, AttackMode mode) {
+  Json j;
+  j["k"] = k;
+  if (who == Role::attacker) {
+    j["normal"] = edge_list(a.normal);
+    j["strong"] = edge_list(a.strong);
+    if (mode == AttackMode::node) {
+      j["normal_nodes"] = edge_list(a.normal_nodes);
+      j["strong_nodes"] = edge_list(a.strong_nodes);
+    }
+  } else {
+    j["recover"] = edge_list(a.recover);
+  }
+  return j;
+}
+
+Json schedule_json(const DecisionSchedule& s) {
+  Json j;
+  switch (s.kind()) {
+    case DecisionSchedule::Kind::periodic:
+      j["period"] = s.period();
+      j["offset"] = s.offset();
+      break;
+    case DecisionSchedule::Kind::explicit_steps:
+      j["steps"] = s.steps();
+      break;
+    case DecisionSchedule::Kind::never:
+      j["never"] = true;
+      break;
+  }
+  return j;
+}
+
+std::string csv_list(Mask m) {
+  std::string out;
+  for_each_bit(m, [&](int e) {
+    if (!out.empty()) out += ';';
+    out += std::to_string(e);
+  });
+  return out;
+}
+
+}  // namespace
+
+std::string sha1_hex(const std::string& text) {
+  boost::uuids::detail::sha1 hash;
+  hash.process_bytes(text.data(), text.size());
+  boost::uuids::detail::sha1::digest_type digest;
+  hash.get_digest(digest);
+  std::string out;
+  for (const unsigned int word : digest) out += fmt::format("{:08x}", word);
+  return out;
+}
+
+Step summary_window(const Scenario& scenario) {
+  if (scenario.summary.window > 0) return scenario.summary.window;
+  auto period = [&](Role r) {
+    const DecisionSchedule& s = scenario.game->player(r).schedule;
+    return s.kind() == DecisionSchedule::Kind::periodic ? s.period() : Step{1};
+  };
+  return std::max<Step>(std::lcm(period(Role::attacker), period(Role::defender)), 10);
+}
+
+Recorder::Recorder(const Scenario& scenario, Step steps, TraceHeader header, LineWriter* trace,
+                   LineWriter* series)
+    : scenario_(scenario),
+      steps_(steps),
+      header_(std::move(header)),
+      trace_(trace),
+      series_(series),
+      x_(scenario.x0) {}
+
+void Recorder::attach(Kernel& kernel) {
+  id_ = kernel.add(*this);
+  kernel.subscribe<JamChanged>(id_);
+  kernel.subscribe<RecoveryChanged>(id_);
+  kernel.subscribe<ActionTaken>(id_);
+  kernel.subscribe<DecisionMade>(id_);
+  kernel.subscribe<LinksSettled>(id_);
+  kernel.subscribe<SwarmUpdated>(id_);
+  kernel.subscribe<PeerEvent>(id_);
+}
+
+void Recorder::write(const std::string& line) {
+  if (trace_ != nullptr) trace_->write_line(line);
+}
+
+void Recorder::write_header() {
+  const GameSpec& g = *scenario_.game;
+  Json j;
+  j["type"] = "header";
+  j["k"] = 0;
+  j["jamsim"] = kVersion;
+  j["scenario"] = scenario_.name;
+  j["scenario_path"] = scenario_.path;
+  j["scenario_sha1"] = sha1_hex(scenario_.text);
+  j["command"] = header_.command;
+  j["steps"] = steps_;
+  j["agents"] = g.graph.agents();
+  j["edges"] = Json::array();
+  for (const Edge& e : g.graph.edges()) j["edges"].push_back({e.u, e.v});
+  j["dim"] = scenario_.x0.cols();
+  j["x0"] = state_json(scenario_.x0);  // X[0]: step records carry X[k+1] only
+  j["mode"] = g.mode == AttackMode::node ? "node" : "edge";
+  j["link"] = g.link.kind() == LinkModel::Kind::sinr ? "sinr" : "binary";
+  for (const Role r : {Role::attacker, Role::defender}) {
+    Json p;
+    p["strategy"] = to_string(scenario_.player(r).strategy);
+    p["horizon"] = g.player(r).horizon;
+    p["schedule"] = schedule_json(g.player(r).schedule);
+    p["kappa"] = g.player(r).energy.kappa;
+    p["rho"] = g.player(r).energy.rho;
+    j[to_string(r)] = p;
+  }
+  write(j.dump());
+  if (series_ != nullptr) {
+    std::string head =
+        "k,normal,strong,recover,active,z,c,components,spent_A,spent_D,supply_A,supply_D,wasted_D";
+    for (Eigen::Index i = 0; i < scenario_.x0.rows(); ++i)
+      for (Eigen::Index c = 0; c < scenario_.x0.cols(); ++c)
+        head += scenario_.x0.cols() == 1 ? fmt::format(",x{}", i) : fmt::format(",x{}_{}", i, c);
+    series_->write_line(head);
+  }
+}
+
+void Recorder::start(Kernel& kernel) {
+  write_header();
+  kernel.send(id_, id_, 0, Phase::measure, MeasureDue{});
+}
+
+void Recorder::handle(const Event& event, Kernel& kernel) {
+  const AttackMode mode = scenario_.game->mode;
+  dispatch<JamChanged, RecoveryChanged, DecisionMade, ActionTaken, LinksSettled, SwarmUpdated,
+           PeerEvent, MeasureDue>(event, [&](const auto& p) {
+    using T = std::decay_t<decltype(p)>;
+    if constexpr (std::is_same_v<T, JamChanged>) {
+      Json j;
+      j["type"] = "jam";
+      j["k"] = event.key.step;
+      j["edge"] = p.edge;
+      j["level"] = to_string(p.level);
+      j["power"] = p.power;
+      write(j.dump());
+    } else if constexpr (std::is_same_v<T, RecoveryChanged>) {
+      Json j;
+      j["type"] = "recover";
+      j["k"] = event.key.step;
+      j["edge"] = p.edge;
+      j["boost"] = p.boosted;
+      j["power"] = p.power;
+      write(j.dump());
+    } else if constexpr (std::is_same_v<T, DecisionMade>) {
+      ++summary_.decisions[static_cast<std::size_t>(index(p.who))];
+      Json j;
+      j["type"] = "decision";
+      j["k"] = p.k;
+      j["player"] = to_string(p.who);
+      j["strategy"] = p.strategy;
+      j["window"] = {p.k, p.window_end};
+      j["commit"] = {p.k, p.commit_end};
+      Json plan = Json::array();
+      for (std::size_t i = 0; i < p.plan.size(); ++i)
+        plan.push_back(action_json(p.who, p.k + static_cast<Step>(i), p.plan[i], mode));
+      j["plan"] = plan;
+      if (!p.expected_opponent.empty()) {
+        Json expected = Json::array();
+        for (std::size_t i = 0; i < p.expected_opponent.size(); ++i)
+          expected.push_back(action_json(opponent(p.who), p.k + static_cast<Step>(i),
+                                         p.expected_opponent[i], mode));
+        j["expected"] = expected;
+      }
+      if (p.has_value) {
+        j["value"] = p.value;
+        j["nodes"] = p.nodes;
+      }
+      if (p.elapsed_ms >= 0.0) j["elapsed_ms"] = p.elapsed_ms;
+      write(j.dump());
+    } else if constexpr (std::is_same_v<T, ActionTaken>) {
+      const auto i = static_cast<std::size_t>(index(p.who));
+      (p.who == Role::attacker ? current_.attack : current_.defence) = p.action;
+      spent_[i] = p.spent;
+      supply_[i] = p.supply;
+      if (p.who == Role::defender) wasted_ = p.wasted;
+    } else if constexpr (std::is_same_v<T, LinksSettled>) {
+      current_.active = p.active;
+    } else if constexpr (std::is_same_v<T, SwarmUpdated>) {
+      x_ = p.x_next;
+      current_.z = p.z;
+      current_.c = p.c;
+      current_.components = p.components;
+    } else if constexpr (std::is_same_v<T, PeerEvent>) {
+      Json j;
+      j["type"] = "peer";
+      j["k"] = event.key.step;
+      j["peer"] = p.peer;
+      j["event"] = to_string(p.kind);
+      if (p.kind == PeerEvent::Kind::joined) {
+        j["name"] = p.name;
+        j["endpoint"] = p.endpoint;
+      } else {
+        j["fallback"] = to_string(p.fallback);
+        j["reason"] = p.reason;
+      }
+      write(j.dump());
+    } else if constexpr (std::is_same_v<T, MeasureDue>) {
+      write_step(event.key.step);
+      kernel.send(id_, id_, event.key.step + 1, Phase::measure, MeasureDue{});
+    }
+  });
+}
+
+void Recorder::write_step(Step k) {
+  const AttackMode mode = scenario_.game->mode;
+  Json j;
+  j["type"] = "step";
+  j["k"] = k;
+  j["normal"] = edge_list(current_.attack.normal);
+  j["strong"] = edge_list(current_.attack.strong);
+  if (mode == AttackMode::node) {
+    j["normal_nodes"] = edge_list(current_.attack.normal_nodes);
+    j["strong_nodes"] = edge_list(current_.attack.strong_nodes);
+  }
+  j["recover"] = edge_list(current_.defence.recover);
+  j["active"] = edge_list(current_.active);
+  j["x"] = state_json(x_);
+  j["z"] = current_.z;
+  j["c"] = current_.c;
+  j["components"] = current_.components;
+  j["spent_A"] = spent_[0];
+  j["spent_D"] = spent_[1];
+  j["supply_A"] = supply_[0];
+  j["supply_D"] = supply_[1];
+  j["wasted_D"] = wasted_;
+  write(j.dump());
+  if (series_ != nullptr) {
+    std::string row =
+        fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}", k, csv_list(current_.attack.normal),
+                    csv_list(current_.attack.strong), csv_list(current_.defence.recover),
+                    csv_list(current_.active), current_.z, current_.c, current_.components,
+                    spent_[0], spent_[1], supply_[0], supply_[1], wasted_);
+    for (Eigen::Index i = 0; i < x_.rows(); ++i)
+      for (Eigen::Index c = 0; c < x_.cols(); ++c) row += fmt::format(",{}", x_(i, c));
+    series_->write_line(row);
+  }
+  active_history_.push_back(current_.active);
+  completed_ = k + 1;
+  current_ = StepRecord{};
+}
+
+void Recorder::finish(Kernel& kernel) {
+  const Graph& graph = scenario_.game->graph;
+  summary_.steps = completed_;
+  summary_.error = kernel.failure();
+  const auto window = static_cast<std::size_t>(summary_window(scenario_));
+  const std::size_t from = active_history_.size() > window ? active_history_.size() - window : 0;
+  summary_.clusters = union_clusters(
+      graph, std::vector<Mask>(active_history_.begin() + static_cast<std::ptrdiff_t>(from),
+                               active_history_.end()));
+  if (active_history_.empty()) summary_.clusters = graph.components(graph.all_edges());
+  const double tol = scenario_.summary.cluster_tol > 0 ? scenario_.summary.cluster_tol
+                                                       : default_cluster_tolerance(scenario_.x0);
+  summary_.state_groups = state_groups(x_, tol);
+  summary_.x_final = x_;
+  summary_.spent = spent_;
+  summary_.wasted_defender = wasted_;
+
+  if (!summary_.error.empty()) {
+    Json e;
+    e["type"] = "error";
+    e["k"] = completed_;
+    e["message"] = summary_.error;
+    write(e.dump());
+  }
+  Json j;
+  j["type"] = "summary";
+  j["k"] = completed_;
+  j["steps"] = completed_;
+  j["complete"] = summary_.error.empty();
+  j["window"] = window;
+  j["clusters"] = summary_.clusters.size();
+  j["cluster_members"] = summary_.clusters;
+  j["state_groups"] = summary_.state_groups.size();
+  j["state_group_members"] = summary_.state_groups;
+  j["cluster_tol"] = tol;
+  j["x_final"] = state_json(x_);
+  j["spent_A"] = spent_[0];
+  j["spent_D"] = spent_[1];
+  j["wasted_D"] = wasted_;
+  j["decisions"] = {{"attacker", summary_.decisions[0]}, {"defender", summary_.decisions[1]}};
+  write(j.dump());
+}
+
+}  // namespace jamsim

@@ -1,0 +1,391 @@
+#include "players/strategies/external_strategy.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "players/search/rolling_horizon.hpp"
+
+namespace jamsim {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+std::string num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+Json index_list(Mask m) {
+  return Json(mask_to_list(m));
+}
+
+Json action_json(Role who, Step k, const Action& a, AttackMode mode) {
+  Json j;
+  j["k"] = k;
+  if (who == Role::attacker) {
+    j["normal"] = index_list(a.normal);
+    j["strong"] = index_list(a.strong);
+    if (mode == AttackMode::node) {
+      j["normal_nodes"] = index_list(a.normal_nodes);
+      j["strong_nodes"] = index_list(a.strong_nodes);
+    }
+  } else {
+    j["recover"] = index_list(a.recover);
+  }
+  return j;
+}
+
+Json state_json(const State& x) {
+  Json out = Json::array();
+  for (Eigen::Index i = 0; i < x.rows(); ++i) {
+    if (x.cols() == 1) {
+      out.push_back(x(i, 0));
+      continue;
+    }
+    Json row = Json::array();
+    for (Eigen::Index c = 0; c < x.cols(); ++c) row.push_back(x(i, c));
+    out.push_back(row);
+  }
+  return out;
+}
+
+Json schedule_json(const DecisionSchedule& s) {
+  Json j = Json::object();
+  switch (s.kind()) {
+    case DecisionSchedule::Kind::periodic:
+      j["period"] = s.period();
+      j["offset"] = s.offset();
+      break;
+    case DecisionSchedule::Kind::explicit_steps:
+      j["steps"] = s.steps();
+      break;
+    case DecisionSchedule::Kind::never:
+      j["never"] = true;
+      break;
+  }
+  return j;
+}
+
+std::string describe(const Json& j) {
+  switch (j.type()) {
+    case Json::value_t::null:
+      return "null";
+    case Json::value_t::boolean:
+      return j.get<bool>() ? "true" : "false";
+    case Json::value_t::string:
+      return "the string \"" + printable(j.get<std::string>(), 40) + "\"";
+    case Json::value_t::number_integer:
+    case Json::value_t::number_unsigned:
+    case Json::value_t::number_float:
+      return "the number " + printable(j.dump(), 40);
+    case Json::value_t::array:
+      return "a list";
+    case Json::value_t::object:
+      return "an object";
+    default:
+      break;
+  }
+  return "a value of another kind";
+}
+
+// Validation of one reply: every failure names the peer and the field's path.
+class ReplyReader {
+ public:
+  explicit ReplyReader(std::string peer) : peer_(std::move(peer)) {}
+
+  [[noreturn]] void fail(const std::string& path, const std::string& message) const {
+    throw PeerError(peer_ + ": " + path + ": " + message, false);
+  }
+
+  void only_keys(const Json& obj, const std::string& path,
+                 std::initializer_list<const char*> known) const {
+    for (const auto& item : obj.items()) {
+      const bool ok =
+          std::any_of(known.begin(), known.end(), [&](const char* k) { return item.key() == k; });
+      if (!ok) {
+        std::string list;
+        for (const char* k : known) list += std::string(list.empty() ? "" : ", ") + k;
+        fail(path + "." + printable(item.key(), 40), "unknown key (expected one of: " + list + ")");
+      }
+    }
+  }
+
+  const Json& require(const Json& obj, const std::string& path, const char* key) const {
+    const auto it = obj.find(key);
+    if (it == obj.end()) fail(path + "." + key, "required key is missing");
+    return *it;
+  }
+
+  std::int64_t integer(const Json& j, const std::string& path) const {
+    if (j.is_number_integer()) {
+      if (j.is_number_unsigned() && j.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX))
+        fail(path, "integer out of range");
+      return j.get<std::int64_t>();
+    }
+    fail(path, "expected an integer, got " + describe(j));
+  }
+
+  // A list of distinct indices in 0..count-1, as a mask.
+  Mask index_set(const Json& j, const std::string& path, int count, const char* what) const {
+    if (!j.is_array())
+      fail(path, "expected a list of " + std::string(what) + " indices, got " + describe(j));
+    Mask m = 0;
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      const std::string item = path + "[" + std::to_string(i) + "]";
+      const std::int64_t v = integer(j[i], item);
+      if (v < 0 || v >= count)
+        fail(item, std::string(what) + " index " + std::to_string(v) +
+                       " is out of range: the network has " + std::to_string(count) + " " + what +
+                       "s" + (count > 0 ? " (0.." + std::to_string(count - 1) + ")" : ""));
+      if ((m & bit(static_cast<int>(v))) != 0)
+        fail(item, std::string(what) + " " + std::to_string(v) + " is listed twice");
+      m |= bit(static_cast<int>(v));
+    }
+    return m;
+  }
+
+ private:
+  std::string peer_;
+};
+
+}  // namespace
+
+std::string printable(const std::string& text, std::size_t max) {
+  std::string out;
+  for (const char ch : text) {
+    if (out.size() >= max) {
+      out += "...";
+      break;
+    }
+    const auto c = static_cast<unsigned char>(ch);
+    if (c >= 0x20 && c < 0x7f) {
+      out += ch;
+    } else {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned int>(c));
+      out += buf;
+    }
+  }
+  return out;
+}
+
+std::string decide_message(const Snapshot& s, int steps) {
+  const GameSpec& g = s.game();
+  Json j;
+  j["type"] = "decide";
+  j["k"] = s.k;
+  j["role"] = to_string(s.who);
+  j["steps"] = steps;
+  j["window"] = {s.k, s.k + g.player(s.who).horizon - 1};
+  j["commit"] = {s.k, s.k + steps - 1};
+  j["x"] = state_json(s.x);
+  j["mode"] = g.mode == AttackMode::node ? "node" : "edge";
+  j["utility"] = {{"a", g.a}, {"b", g.b}};
+  Json players = Json::object();
+  for (const Role r : {Role::attacker, Role::defender}) {
+    const PlayerSpec& p = g.player(r);
+    Json pj;
+    pj["spent"] = s.spent[static_cast<std::size_t>(index(r))];
+    pj["kappa"] = p.energy.kappa;
+    pj["rho"] = p.energy.rho;
+    pj["supply"] = p.energy.supply(s.k);
+    pj["horizon"] = p.horizon;
+    pj["schedule"] = schedule_json(p.schedule);
+    if (r == Role::attacker)
+      pj["cost"] = {{"normal", g.cost_normal}, {"strong", g.cost_strong}};
+    else
+      pj["cost"] = {{"recover", g.cost_recover}};
+    players[to_string(r)] = pj;
+  }
+  j["players"] = players;
+  Json known = Json::array();
+  for (const auto& [k, action] : s.opponent_commitments)
+    known.push_back(action_json(opponent(s.who), k, action, g.mode));
+  j["opponent_commitments"] = known;
+  if (s.who == Role::defender)
+    j["attacker_now"] = action_json(Role::attacker, s.k, s.attacker_now.value_or(Action{}), g.mode);
+  return j.dump();
+}
+
+std::optional<Plan> parse_plan_reply(const std::string& line, const Snapshot& s, int steps,
+                                     const std::string& peer) {
+  const ReplyReader r(peer);
+  Json j;
+  try {
+    j = Json::parse(line);
+  } catch (const Json::exception& e) {
+    throw PeerError(peer + ": plan: malformed JSON (" + printable(e.what(), 120) +
+                        ") in the line \"" + printable(line, 80) + "\"",
+                    false);
+  }
+  if (!j.is_object()) r.fail("plan", "expected a JSON object, got " + describe(j));
+  const Json& type = r.require(j, "plan", "type");
+  if (type == "error") {
+    const auto msg = j.find("message");
+    throw PeerError(
+        peer + ": reported an error instead of a plan: " +
+            (msg != j.end() && msg->is_string() ? printable(msg->get<std::string>(), 300)
+                                                : std::string("(no message)")),
+        false);
+  }
+  if (type != "plan")
+    r.fail("plan.type", "expected \"plan\" (the reply to decide), got " + describe(type));
+  r.only_keys(j, "plan", {"type", "k", "actions"});
+  const std::int64_t k = r.integer(r.require(j, "plan", "k"), "plan.k");
+  // A plan for an earlier decision arrived after that decision timed out: the stream is still
+  // in step, the plan is just late.
+  if (k < s.k) return std::nullopt;
+  if (k != s.k)
+    r.fail("plan.k",
+           "expected " + std::to_string(s.k) + " (the decision step), got " + std::to_string(k));
+  const Json& actions = r.require(j, "plan", "actions");
+  if (!actions.is_array())
+    r.fail("plan.actions", "expected a list of actions, got " + describe(actions));
+  if (actions.size() != static_cast<std::size_t>(steps))
+    r.fail("plan.actions", "expected " + std::to_string(steps) +
+                               " actions (one per committed step " + std::to_string(s.k) + ".." +
+                               std::to_string(s.k + steps - 1) + "), got " +
+                               std::to_string(actions.size()));
+
+  const GameSpec& g = s.game();
+  const bool attacker = s.who == Role::attacker;
+  const bool node_mode = attacker && g.mode == AttackMode::node;
+  const int m = g.graph.edge_count();
+  const int n = g.graph.agents();
+  const EnergyParams& energy = g.player(s.who).energy;
+  double spent = s.spent[static_cast<std::size_t>(index(s.who))];
+  Plan plan;
+  plan.actions.reserve(actions.size());
+  for (std::size_t i = 0; i < actions.size(); ++i) {
+    const std::string path = "plan.actions[" + std::to_string(i) + "]";
+    const Step t = s.k + static_cast<Step>(i);
+    const Json& a = actions[i];
+    if (!a.is_object()) r.fail(path, "expected an action object, got " + describe(a));
+    if (node_mode && (a.contains("normal") || a.contains("strong")))
+      r.fail(path + (a.contains("normal") ? ".normal" : ".strong"),
+             "in node mode the attacker names nodes: use normal_nodes and strong_nodes");
+    if (!attacker && (a.contains("normal") || a.contains("strong") || a.contains("normal_nodes") ||
+                      a.contains("strong_nodes")))
+      r.fail(path, "jamming is an attacker action; a defender action takes recover");
+    if (attacker && a.contains("recover"))
+      r.fail(path + ".recover",
+             "recover is a defender action; an attacker action takes " +
+                 std::string(node_mode ? "normal_nodes and strong_nodes" : "normal and strong"));
+    if (node_mode)
+      r.only_keys(a, path, {"k", "normal_nodes", "strong_nodes"});
+    else if (attacker)
+      r.only_keys(a, path, {"k", "normal", "strong"});
+    else
+      r.only_keys(a, path, {"k", "recover"});
+    if (const auto kk = a.find("k"); kk != a.end()) {
+      const std::int64_t at = r.integer(*kk, path + ".k");
+      if (at != t)
+        r.fail(path + ".k", "expected " + std::to_string(t) + " (action " + std::to_string(i) +
+                                " of a plan made at step " + std::to_string(s.k) + "), got " +
+                                std::to_string(at));
+    }
+    auto set = [&](const char* key, int count, const char* what) -> Mask {
+      const auto it = a.find(key);
+      return it == a.end() ? Mask{0} : r.index_set(*it, path + "." + key, count, what);
+    };
+    Action act;
+    if (attacker) {
+      const char* nk = node_mode ? "normal_nodes" : "normal";
+      const char* sk = node_mode ? "strong_nodes" : "strong";
+      const int count = node_mode ? n : m;
+      const char* what = node_mode ? "node" : "edge";
+      const Mask normal = set(nk, count, what);
+      const Mask strong = set(sk, count, what);
+      if ((normal & strong) != 0) {
+        const int both = mask_to_list(normal & strong).front();
+        r.fail(path + "." + sk, std::string(what) + " " + std::to_string(both) + " is also in " +
+                                    nk + " (normal and strong must be disjoint)");
+      }
+      if (node_mode) {
+        act = g.node_attack(normal, strong);
+      } else {
+        act.normal = normal;
+        act.strong = strong;
+      }
+    } else {
+      act.recover = set("recover", m, "edge");
+    }
+    const double cost = g.cost(s.who, act);
+    if (!energy.affordable(spent, t, cost))
+      r.fail(path, "unaffordable at step " + std::to_string(t) + ": it costs " + num(cost) +
+                       ", the " + to_string(s.who) + " has spent " + num(spent) +
+                       " before it, and the supply is kappa + rho*k = " + num(energy.supply(t)));
+    spent += cost;
+    plan.actions.push_back(act);
+  }
+  return plan;
+}
+
+ExternalStrategy::ExternalStrategy(PeerChannel& channel, ExternalStrategyOptions options,
+                                   std::function<void(FallbackNotice)> notice)
+    : channel_(channel), options_(options), notice_(std::move(notice)) {}
+
+ExternalStrategy::~ExternalStrategy() = default;
+
+Plan ExternalStrategy::decide(const Snapshot& snapshot, int steps) {
+  name_ = "external";
+  if (!channel_.open()) {
+    // Under abort a peer that never joined has already ended the run; this is the fallback.
+    if (options_.abort_on_error) throw PeerError(channel_.closed_reason(), true);
+    return fall_back(snapshot, steps, "the peer is gone: " + channel_.closed_reason());
+  }
+  try {
+    return ask_peer(snapshot, steps);
+  } catch (const PeerError& e) {
+    if (options_.abort_on_error) throw;
+    if (channel_.open()) {
+      // The stream is still in step: tell the peer its reply was refused, then go on.
+      Json j;
+      j["type"] = "error";
+      j["k"] = snapshot.k;
+      j["message"] = e.what();
+      j["fatal"] = false;
+      try {
+        channel_.send_line(j.dump(), deadline_after(options_.reply_timeout));
+      } catch (const PeerError&) {
+        // Recorded through the fallback below; the channel closed itself.
+      }
+    }
+    return fall_back(snapshot, steps, e.what());
+  }
+}
+
+Plan ExternalStrategy::ask_peer(const Snapshot& snapshot, int steps) {
+  const auto deadline = deadline_after(options_.reply_timeout);
+  const std::string peer = peer_label(channel_.role());
+  channel_.send_line(decide_message(snapshot, steps), deadline);
+  for (;;) {
+    std::string line;
+    try {
+      line = channel_.receive_line(deadline);
+    } catch (const PeerError& e) {
+      throw PeerError(std::string(e.what()) + " (waiting for the plan of step " +
+                          std::to_string(snapshot.k) + ")",
+                      e.fatal());
+    }
+    if (auto plan = parse_plan_reply(line, snapshot, steps, peer)) return std::move(*plan);
+  }
+}
+
+Plan ExternalStrategy::fall_back(const Snapshot& snapshot, int steps, const std::string& reason) {
+  const bool rh = options_.fallback_rolling_horizon;
+  name_ = rh ? "fallback:rolling-horizon" : "fallback:none";
+  if (notice_) notice_(FallbackNotice{channel_.role(), rh, printable(reason, 500)});
+  if (rh) return RollingHorizonPlanner(options_.planner).plan(snapshot, steps);
+  Plan plan;
+  plan.actions.resize(static_cast<std::size_t>(steps));
+  return plan;
+}
+
+}  // namespace jamsim
