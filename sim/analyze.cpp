@@ -19,6 +19,7 @@
 #include "sim/input_error.hpp"
 #include "sim/recorder.hpp"
 #include "sim/scenario.hpp"
+#include "sim/text.hpp"
 
 namespace jamsim {
 namespace {
@@ -1121,7 +1122,7 @@ int analyze(const AnalyzeCommand& cmd, std::ostream& out, std::ostream& err) {
   if (cmd.json) {
     Json j;
     j["scenario"] = s.name;
-    j["scenario_path"] = s.path;
+    j["scenario_path"] = escape_invalid_utf8(s.path);
     j["mode"] = node_mode ? "node" : "edge";
     j["agents"] = facts.n;
     j["edges"] = facts.m;

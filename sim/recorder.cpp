@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "agents/clustering.hpp"
+#include "sim/text.hpp"
 #include "sim/version.hpp"
 
 namespace jamsim {
@@ -126,9 +127,10 @@ void Recorder::write_header() {
   j["k"] = 0;
   j["jamsim"] = kVersion;
   j["scenario"] = scenario_.name;
-  j["scenario_path"] = scenario_.path;
+  // A path may hold any bytes on Linux; the trace is JSON, so UTF-8 (docs/trace.md).
+  j["scenario_path"] = escape_invalid_utf8(scenario_.path);
   j["scenario_sha1"] = sha1_hex(scenario_.text);
-  j["command"] = header_.command;
+  j["command"] = escape_invalid_utf8(header_.command);
   j["steps"] = steps_;
   j["agents"] = g.graph.agents();
   j["edges"] = Json::array();
