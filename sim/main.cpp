@@ -1,11 +1,32 @@
 // The jamsim command line: run, validate, trace, analyze.
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
+#include <cstdlib>
 #include <iostream>
+#include <string>
 
 #include "sim/analyze.hpp"
 #include "sim/commands.hpp"
 #include "sim/version.hpp"
+
+namespace {
+
+// CLI11 clamps an integer beyond 64 bits to the nearest one it can hold and carries on; the
+// scenario loader refuses such integers, and so does the command line (strtoll sees every base
+// CLI11 reads as decimal, hex or octal and reports ERANGE for them).
+const CLI::Validator kFitsSixtyFourBits(
+    [](std::string& text) {
+      errno = 0;
+      char* end = nullptr;
+      (void)std::strtoll(text.c_str(), &end, 0);
+      if (errno == ERANGE)
+        return text + " is out of range (a 64-bit integer, at most 9223372036854775807)";
+      return std::string();
+    },
+    "INT64");
+
+}  // namespace
 
 int main(int argc, char** argv) {
   std::string command_line;
@@ -27,7 +48,8 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--no-trace", run.no_trace, "write no trace");
   run_cmd->add_option("--series", run.series, "CSV series file, one row per step");
   auto* steps_opt =
-      run_cmd->add_option("--steps", steps, "number of steps (overrides the scenario)");
+      run_cmd->add_option("--steps", steps, "number of steps (overrides the scenario)")
+          ->check(kFitsSixtyFourBits);
   run_cmd->add_flag("--timings", run.timings,
                     "record wall time of each decision (traces then differ)");
   run_cmd->add_flag("-q,--quiet", quiet, "print nothing but errors");
@@ -46,8 +68,9 @@ int main(int argc, char** argv) {
   trace_cmd->add_option("--type", trace.types, "event types to keep (repeatable)");
   auto* player_opt = trace_cmd->add_option("--player", player, "attacker or defender")
                          ->check(CLI::IsMember({"attacker", "defender"}));
-  auto* from_opt = trace_cmd->add_option("--from", from, "first step to keep");
-  auto* to_opt = trace_cmd->add_option("--to", to, "last step to keep");
+  auto* from_opt =
+      trace_cmd->add_option("--from", from, "first step to keep")->check(kFitsSixtyFourBits);
+  auto* to_opt = trace_cmd->add_option("--to", to, "last step to keep")->check(kFitsSixtyFourBits);
   trace_cmd->add_flag("--summary", trace.summary, "decision counts, energy, waste and clusters");
 
   jamsim::AnalyzeCommand analyze;
