@@ -6,6 +6,9 @@ target_link_libraries(jamsim_kernel PUBLIC Eigen3::Eigen PRIVATE jamsim_warnings
 # Scenario loading, trace and series writers, the run wiring: above agents and players.
 add_library(jamsim_sim
   scenario_loader.cpp
+  scenario_network.cpp
+  scenario_script.cpp
+  yaml_reader.cpp
   recorder.cpp
   simulation.cpp
   peer_link.cpp

@@ -3,6 +3,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdlib>
+#include <future>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -747,6 +751,58 @@ defender: {strategy: none}
        "expected an integer, got 1.5"},
       {"SummaryKeyTypo", kTop + kNet + kIdle + "summary: {windw: 3}\n", "summary.windw", 6,
        "unknown key (did you mean 'window'?)"},
+
+      // ----- strings that are not UTF-8, anywhere the reader returns a string
+      {"NonUtf8Name", "name: \"t\xff\"\nsteps: 10\n" + kNet + kIdle, "name", 1,
+       "the value is not valid UTF-8 (byte 0xff at byte 2"},
+      {"NonUtf8Key", kTop + kNet + kIdle + "colo\xc0\xafr: 1\n", "colo\\xc0\\xafr", 6,
+       "the key is not valid UTF-8"},
+      {"SurrogateInDescription", kTop + "description: \"\xed\xa0\x80\"\n" + kNet + kIdle,
+       "description", 3, "not valid UTF-8 (byte 0xed at byte 1"},
+      {"CodePointAboveTheRangeInAgentName",
+       kTop +
+           "network: {agents: [a, \"\xf4\x90\x80\x80\"], edges: [[a, b]], weights: 0.25, "
+           "x0: [1, 2]}\n" +
+           kIdle,
+       "network.agents[1]", 3, "not valid UTF-8"},
+      {"NonUtf8AgentReference",
+       kTop + "network: {agents: [a, b], edges: [[a, \"b\x80\"]], weights: 0.25, x0: [1, 2]}\n" +
+           kIdle,
+       "network.edges[0][1]", 3, "not valid UTF-8"},
+      {"NonUtf8Endpoint",
+       kTop + kNet + R"(attacker:
+  strategy: external
+  energy: {kappa: 2, rho: 1}
+  cost: {normal: 1, strong: 2}
+)" + std::string("  endpoint: \"unix:/tmp/a\xfe\"\n") +
+           "defender: {strategy: none}\n",
+       "attacker.endpoint", 8, "not valid UTF-8"},
+
+      // ----- inputs whose run would compute numbers no double holds (docs/scenario.md)
+      {"StatesWhoseDifferenceOverflows",
+       kTop + "network: {agents: 2, edges: [[0, 1]], weights: 0.25, x0: [1e308, -1e308]}\n" + kIdle,
+       "network.x0", 3, "coordinate 0 of the states spans more than a double holds"},
+      {"StatesWhoseDisagreementOverflows",
+       kTop + "network: {agents: 2, edges: [[0, 1]], weights: 0.25, x0: [1e200, -1e200]}\n" + kIdle,
+       "network.x0", 3, "the disagreement z overflows"},
+      {"UtilityWeightThatOverflowsOverARun", kTop + kNet + kIdle + "utility: {a: 1e300}\n",
+       "utility.a", 6, "a * z summed over a run can overflow"},
+      {"SupplyRateThatOverflows", kTop + kNet + R"(attacker:
+  strategy: scripted
+  energy: {kappa: 2, rho: 1e308}
+  cost: {normal: 1, strong: 2}
+  script: []
+defender: {strategy: none}
+)",
+       "attacker.energy.rho", 6, "the supply kappa + rho*k overflows"},
+      {"CostThatOverflows", kTop + kNet + R"(attacker: {strategy: none}
+defender:
+  strategy: scripted
+  energy: {kappa: 2, rho: 1}
+  cost: {recover: 1e307}
+  script: []
+)",
+       "defender.cost.recover", 8, "the cost of jamming or recovering 64 edges overflows"},
   };
 }
 
@@ -792,6 +848,49 @@ TEST(ScenarioErrorsColumns, PointAtTheOffendingNode) {
     EXPECT_EQ(e.line(), 6);
     EXPECT_EQ(e.column(), 18);
     EXPECT_THAT(e.what(), StartsWith("test.yaml:6:18: network.weights[1]: must be > 0"));
+  }
+}
+
+// yaml-cpp 0.7's LoadAll loops forever, growing memory, on these (jbeder/yaml-cpp#1040). The load
+// runs on another thread so that a regression fails here instead of hanging the suite; the bound
+// is generous for ASan on a loaded machine.
+TEST(ScenarioBoundary, ScenarioOfOnlyFlowSeparatorsIsRefusedQuickly) {
+  for (const std::string& text :
+       std::vector<std::string>{",", ", a", ",,", ",\n,\n", kTop + ",\n"}) {
+    auto refused = std::async(std::launch::async, [text] {
+      try {
+        (void)parse_scenario(text, "test.yaml");
+      } catch (const InputError& e) {
+        return std::string(e.what());
+      }
+      return std::string("accepted");
+    });
+    if (refused.wait_for(std::chrono::seconds(20)) != std::future_status::ready) {
+      std::cerr << "parse_scenario did not return within 20 s on '" << text << "'\n";
+      std::_Exit(1);  // the looping thread cannot be stopped
+    }
+    EXPECT_THAT(refused.get(), StartsWith("test.yaml:")) << text;
+  }
+  try {
+    parse_scenario(", a", "test.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 1);
+    EXPECT_EQ(e.column(), 1);
+    EXPECT_THAT(e.what(), HasSubstr("YAML syntax error: unexpected ','"));
+  }
+}
+
+TEST(ScenarioBoundary, NonUtf8StringIsRefusedWithItsKeyAndLine) {
+  try {
+    parse_scenario(kTop + "description: \"caf\xc3\xa9 \xe9t\xe9\"\n" + kNet + kIdle, "test.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.key(), "description");
+    // The valid "é" stays as it is, the Latin-1 bytes are escaped: the message is UTF-8 too.
+    EXPECT_THAT(e.what(), StartsWith("test.yaml:3:14: description: the value is not valid UTF-8 "
+                                     "(byte 0xe9 at byte 7 of \"caf\xc3\xa9 \\xe9t\\xe9\")"));
   }
 }
 

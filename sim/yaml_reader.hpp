@@ -1,0 +1,106 @@
+// A located YAML reader: every value it hands out knows its line, column and key path, and every
+// refusal is an InputError naming them. It knows nothing of scenarios; scenario_loader.cpp is the
+// grammar written on top of it. It also holds the boundary's guards: a size bound, UTF-8 for every
+// string and key, one document only, and a load that cannot loop on yaml-cpp 0.7's LoadAll bug.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace jamsim::yaml {
+
+// A document larger than this is refused before it is parsed, so the parser's memory is bounded
+// (yaml-cpp needs a few hundred bytes per node). Shipped scenarios are under 1 KiB.
+inline constexpr std::size_t kMaxDocumentBytes = std::size_t{1} << 20;
+
+// Numbers in messages: %.10g for doubles.
+std::string format_number(double v);
+std::string format_number(std::int64_t v);
+// A scalar cut to 40 bytes for a message, with any invalid UTF-8 escaped.
+std::string clip(const std::string& s);
+std::string join(const std::vector<std::string>& items, const char* sep = ", ");
+std::size_t edit_distance(std::string_view a, std::string_view b);
+// The closest candidate within edit distance 2; none when the word is so short that any
+// candidate would be a guess.
+std::optional<std::string> closest(std::string_view word, const std::vector<std::string>& pool);
+bool is_int_literal(std::string_view s);
+
+enum class NumParse { ok, not_number, non_finite, out_of_range };
+NumParse parse_double(std::string_view s, double& out);
+
+// A YAML node with where it came from.
+struct Val {
+  YAML::Node node;
+  YAML::Mark mark;      // of the node itself (or of its key when the value is empty)
+  YAML::Mark key_mark;  // of the key that introduced it (the node itself for list items)
+  std::string path;
+};
+
+std::string child_path(const std::string& base, const std::string& key);
+std::string item_path(const std::string& base, std::size_t i);
+std::string describe(const YAML::Node& n);
+
+class Fields;
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  // The one document of `text` (nullopt when it holds none, or only a null one). `what` names the
+  // kind of file in the message for a second document ("a scenario file").
+  std::optional<Val> document(const std::string& text, const std::string& what) const;
+
+  [[noreturn]] void fail(const YAML::Mark& m, const std::string& path,
+                         const std::string& message) const;
+  [[noreturn]] void fail(const Val& v, const std::string& message) const;
+  [[noreturn]] void missing(const Val& parent, const std::string& key,
+                            const std::string& why = "") const;
+
+  Fields fields(const Val& v, std::initializer_list<const char*> known) const;
+  std::vector<Val> items(const Val& v, const char* what = "a list") const;
+
+  // The scalar's text, refused unless it is UTF-8 (every string the reader returns passes here).
+  const std::string& scalar(const Val& v) const;
+  std::string text(const Val& v) const;
+  // One of a fixed set of words, with a suggestion for a near miss.
+  std::string word(const Val& v, const std::vector<std::string>& options) const;
+  double number(const Val& v) const;
+  std::int64_t integer(const Val& v) const;
+  double positive(const Val& v) const;
+  double non_negative(const Val& v) const;
+  std::int64_t at_least(const Val& v, std::int64_t lo) const;
+  std::int64_t in_range(const Val& v, std::int64_t lo, std::int64_t hi) const;
+  int small_int(const Val& v, int lo) const;
+
+ private:
+  std::string file_;
+};
+
+// The keys of one YAML map, checked against the keys this level knows: each key UTF-8, given
+// once, and known (with a suggestion for a near miss).
+class Fields {
+ public:
+  Fields(const Reader& r, Val self, std::initializer_list<const char*> known);
+
+  std::optional<Val> get(std::string_view key) const;
+  bool has(std::string_view key) const { return get(key).has_value(); }
+  Val require(const std::string& key, const std::string& why = "") const;
+  const Val& self() const { return self_; }
+  const std::vector<Val>& entries() const { return entries_; }
+  const std::vector<std::string>& names() const { return names_; }
+
+ private:
+  const Reader* reader_;
+  Val self_;
+  std::vector<Val> entries_;
+  std::vector<std::string> names_;
+};
+
+}  // namespace jamsim::yaml
