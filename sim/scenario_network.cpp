@@ -152,6 +152,8 @@ void ScenarioParser::parse_x0(const Val& v) {
     r_.fail(first, "expected a number or a list of numbers, got " + describe(first.node));
   const std::size_t d = first.node.size();
   if (d == 0) r_.fail(first, "a state needs at least one coordinate");
+  r_.charge(v,
+            static_cast<std::size_t>(n()) * d);  // before the allocation: aliases can repeat rows
   out_.x0.resize(n(), static_cast<Eigen::Index>(d));
   for (int i = 0; i < n(); ++i) {
     const Val& row = rows[static_cast<std::size_t>(i)];

@@ -154,12 +154,20 @@ void Reader::missing(const Val& parent, const std::string& key, const std::strin
        "required key is missing" + (why.empty() ? "" : " (" + why + ")"));
 }
 
+void Reader::charge(const Val& v, std::size_t count) const {
+  if (count > budget_)
+    fail(v, "the document expands to more values than its " + std::to_string(bytes_) +
+                " bytes can hold (through aliases); write the values out");
+  budget_ -= count;
+}
+
 Fields Reader::fields(const Val& v, std::initializer_list<const char*> known) const {
   return Fields(*this, v, known);
 }
 
 std::vector<Val> Reader::items(const Val& v, const char* what) const {
   if (!v.node.IsSequence()) fail(v, std::string("expected ") + what + ", got " + describe(v.node));
+  charge(v, v.node.size());
   std::vector<Val> out;
   std::size_t i = 0;
   for (const YAML::Node& item : v.node) {
@@ -330,6 +338,8 @@ std::optional<Val> Reader::document(const std::string& text, const std::string& 
     fail(YAML::Mark::null_mark(), "",
          "the file is larger than the " + std::to_string(kMaxDocumentBytes) +
              " bytes (1 MiB) that " + what + " may have");
+  bytes_ = text.size();
+  budget_ = 2 * text.size() + 1024;
   DocumentScan scan;
   try {
     // Documents are counted with events, never LoadAll: each call either makes progress or is
@@ -371,6 +381,7 @@ std::optional<Val> Reader::document(const std::string& text, const std::string& 
 Fields::Fields(const Reader& r, Val self, std::initializer_list<const char*> known)
     : reader_(&r), self_(std::move(self)) {
   if (!self_.node.IsMap()) r.fail(self_, "expected a map, got " + describe(self_.node));
+  r.charge(self_, self_.node.size());
   std::vector<std::string> known_keys(known.begin(), known.end());
   // Copies: yaml-cpp's iterators hand out proxies, so references into them would dangle.
   for (const auto& kv : self_.node) {

@@ -63,6 +63,11 @@ class Reader {
   [[noreturn]] void missing(const Val& parent, const std::string& key,
                             const std::string& why = "") const;
 
+  // Counts `count` values against the document's budget: twice its size in bytes (a value takes
+  // at least a byte of text unless an alias repeats it), so aliases cannot make the grammar's
+  // work or memory grow beyond a multiple of the file's size.
+  void charge(const Val& v, std::size_t count) const;
+
   Fields fields(const Val& v, std::initializer_list<const char*> known) const;
   std::vector<Val> items(const Val& v, const char* what = "a list") const;
 
@@ -81,6 +86,8 @@ class Reader {
 
  private:
   std::string file_;
+  mutable std::size_t bytes_ = 0;   // of the document (set by document())
+  mutable std::size_t budget_ = 0;  // values still allowed
 };
 
 // The keys of one YAML map, checked against the keys this level knows: each key UTF-8, given

@@ -778,6 +778,19 @@ defender: {strategy: none}
            "defender: {strategy: none}\n",
        "attacker.endpoint", 8, "not valid UTF-8"},
 
+      // An alias repeated for every agent once made x0 allocate agents x coordinates doubles.
+      {"AliasesThatRepeatTheStatesBeyondTheFileSize",
+       kTop + "network: {agents: 2000, edges: [[0, 1]], weights: 0.25, x0: [&r [" +
+           [] {
+             std::string zeros = "0";
+             for (int i = 1; i < 2000; ++i) zeros += ", 0";
+             std::string rows;
+             for (int i = 1; i < 2000; ++i) rows += ", *r";
+             return zeros + "]" + rows;
+           }() +
+           "]}\n" + kIdle,
+       "network.x0", 3, "through aliases"},
+
       // ----- inputs whose run would compute numbers no double holds (docs/scenario.md)
       {"StatesWhoseDifferenceOverflows",
        kTop + "network: {agents: 2, edges: [[0, 1]], weights: 0.25, x0: [1e308, -1e308]}\n" + kIdle,

@@ -114,6 +114,23 @@ TEST(YamlReader, ADocumentOverTheSizeBoundIsRefusedBeforeParsing) {
   }
 }
 
+TEST(YamlReader, AliasesThatRepeatValuesBeyondTheFileSizeAreRefused) {
+  std::string text = "a: &r [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]\nb: [*r";
+  for (int i = 1; i < 1000; ++i) text += ", *r";
+  text += "]\n";
+  const yaml::Reader r("f.yaml");
+  const auto doc = r.document(text, "a test file");
+  ASSERT_TRUE(doc.has_value());
+  const yaml::Fields f(r, *doc, {"a", "b"});
+  try {
+    for (const yaml::Val& row : r.items(*f.get("b"))) (void)r.items(row);
+    ADD_FAILURE() << "16000 values from a file of " << text.size() << " bytes";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.key(), ::testing::StartsWith("b["));
+    EXPECT_THAT(e.message(), HasSubstr("through aliases"));
+  }
+}
+
 // The fields of `text`'s root map, keys checked against `known`.
 void read_fields(const std::string& text, std::initializer_list<const char*> known) {
   const yaml::Reader r("f.yaml");
