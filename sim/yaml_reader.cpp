@@ -350,7 +350,9 @@ std::optional<Val> Reader::document(const std::string& text, const std::string& 
     while (scan.docs().size() < cap && parser.HandleNextDocument(scan)) {
       if (!scan.stuck()) continue;
       const YAML::Mark at = scan.docs().back().start;
-      const auto pos = static_cast<std::size_t>(at.pos);
+      // Marks count from after a UTF-8 byte order mark.
+      const std::size_t bom = text.rfind("\xef\xbb\xbf", 0) == 0 ? 3 : 0;
+      const auto pos = static_cast<std::size_t>(at.pos) + bom;
       const std::string token = pos < text.size() ? clip(text.substr(pos, 1)) : "?";
       fail(at, "",
            "YAML syntax error: unexpected '" + token + "' (nothing can start with it here)");

@@ -80,6 +80,15 @@ TEST(YamlReader, TokensThatCannotStartANodeAreRefusedQuickly) {
   }
 }
 
+TEST(YamlReader, TheUnexpectedTokenIsQuotedAfterAByteOrderMark) {
+  try {
+    (void)load_within_time_bound("\xef\xbb\xbf,");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.message(), HasSubstr("unexpected ','"));
+  }
+}
+
 TEST(YamlReader, EmptyAndSingleDocumentsLoad) {
   EXPECT_FALSE(load_within_time_bound("").has_value());
   EXPECT_FALSE(load_within_time_bound("# only a comment\n").has_value());
