@@ -158,15 +158,16 @@ int run_jamsim(const std::string& args, std::string& err) {
 TEST(InputBoundary, StepsBeyondSixtyFourBitsAreRefused) {
   ASSERT_FALSE(jamsim_command().empty());
   std::string err;
+  // A scenario that does not exist: were a flag clamped, the command would get as far as loading
+  // it and fail without naming the flag, instead of starting a run of 2^63 - 1 steps.
+  const std::string missing = "run /nonexistent-jamsim-dir/s.yaml --no-trace -q";
   for (const std::string steps :
        {"99999999999999999999", "9223372036854775808", "0x1ffffffffffffffff"}) {
-    EXPECT_EQ(run_jamsim("run '" + kWaste + "' --no-trace -q --steps " + steps, err), kExitBadInput)
-        << steps;
+    EXPECT_EQ(run_jamsim(missing + " --steps " + steps, err), kExitBadInput) << steps;
     EXPECT_THAT(err, HasSubstr("--steps")) << err;
     EXPECT_THAT(err, HasSubstr("is out of range (a 64-bit integer")) << err;
   }
-  EXPECT_EQ(run_jamsim("run '" + kWaste + "' --no-trace -q --steps 9223372036854775807x", err),
-            kExitBadInput);
+  EXPECT_EQ(run_jamsim(missing + " --steps 9223372036854775807x", err), kExitBadInput);
   for (const std::string flag : {"--from", "--to"}) {
     EXPECT_EQ(run_jamsim("trace /dev/null " + flag + " -99999999999999999999", err), kExitBadInput)
         << flag;
