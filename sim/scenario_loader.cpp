@@ -93,6 +93,8 @@ Val ScenarioParser::load_root() {
   return root;
 }
 
+// ----- network
+
 void ScenarioParser::parse_network(const Val& v) {
   const Fields net =
       r_.fields(v, {"agents", "edges", "weights", "x0", "link", "dynamics", "endpoint",

@@ -62,79 +62,54 @@ class ScenarioParser {
   Scenario parse();
 
  private:
+  // scenario_loader.cpp: the document, the network's keys, players and external peers.
   Val load_root();
-
-  // ----- network
-
-  int n() const { return agents_; }
-  int m() const { return static_cast<int>(edges_.size()); }
-
-  std::string agent_label(int i) const;
-  std::string edge_label(int e) const;
-
-  int agent_ref(const Val& v) const;
-
-  int edge_ref(const Val& v) const;
-
   void parse_network(const Val& v);
-
   ExternalPeerConfig parse_peer(const Fields& f, bool may_fall_back);
-
-  void parse_agents(const Val& v);
-
-  void parse_edges(const Val& v);
-
-  std::vector<double> parse_weights(const Val& v) const;
-
-  void parse_x0(const Val& v);
-
-  void check_connected(const Val& edges_val) const;
-
-  void parse_link(const Val& v);
-
   void parse_utility(const Val& v);
-
   PlayerConfig parse_player(Role role, const Val& v);
-
   void parse_mode(const Val& mode);
-
   void parse_energy_and_cost(Role role, const Fields& pf, bool none, PlayerSpec& ps);
-
   void parse_horizon_and_schedule(const Fields& pf, StrategyKind kind, bool fallback_rh,
                                   const std::string& strategy, PlayerSpec& ps) const;
-
   void parse_player_script(Role role, const Fields& pf, PlayerConfig& config,
                            const std::string& strategy, const PlayerSpec& ps) const;
-
   void check_endpoint(const Val& v) const;
+  void parse_planner(const Val& v);
+  void parse_summary(const Val& v);
 
+  // scenario_network.cpp: agents, edges, weights, x0, the link model, and the overflow bounds.
+  int n() const { return agents_; }
+  int m() const { return static_cast<int>(edges_.size()); }
+  std::string agent_label(int i) const;
+  std::string edge_label(int e) const;
+  int agent_ref(const Val& v) const;
+  int edge_ref(const Val& v) const;
+  void parse_agents(const Val& v);
+  void parse_edges(const Val& v);
+  std::vector<double> parse_weights(const Val& v) const;
+  void parse_x0(const Val& v);
+  void check_connected(const Val& edges_val) const;
+  void parse_link(const Val& v);
+  void check_no_overflow() const;
+  long double check_state_span() const;
+
+  // scenario_script.cpp: decision schedules and scripts.
   DecisionSchedule parse_schedule(const Fields& pf, bool none, int horizon, bool horizon_given,
                                   const std::string& strategy) const;
-
   std::vector<std::pair<Step, Action>> parse_script(Role role, const Val& v,
                                                     const PlayerSpec& ps) const;
-
   ScriptEntry parse_script_entry(Role role, const Val& item,
                                  std::map<Step, std::string>& by_step) const;
-
   std::vector<int> read_set(const Fields& ef, const char* key, bool nodes, Mask other,
                             const char* other_key) const;
-
   void check_script_applied(Role role, const std::vector<ScriptEntry>& entries,
                             const PlayerSpec& ps) const;
-
   std::vector<std::pair<Step, Action>> affordable_script(Role role,
                                                          const std::vector<ScriptEntry>& entries,
                                                          const PlayerSpec& ps) const;
 
-  void parse_planner(const Val& v);
-
-  void parse_summary(const Val& v);
-
-  void check_no_overflow() const;
-
-  long double check_state_span() const;
-
+  // The bounds of docs/scenario.md, "Number range": runs up to the longest --steps allows.
   static constexpr Step kLongestRun = std::numeric_limits<Step>::max();
   static constexpr long double kHalfMax = std::numeric_limits<double>::max() / 2;
 
