@@ -243,15 +243,18 @@ void ScenarioParser::parse_link(const Val& v) {
 // ----- bounds that keep every computed number finite (docs/scenario.md, "Number range")
 void ScenarioParser::check_no_overflow() const {
   const long double zmax = check_state_span();
-  // c(G) is at most n^2 in magnitude; a stage payoff a z - b c is summed over at most a run.
+  // c(G) is at most n^2 in magnitude; a stage payoff a z - b c is summed over at most a window
+  // of the longer horizon (a decision's value, the planner's tree).
+  const long double window = std::max(spec_.players[0].horizon, spec_.players[1].horizon);
   const long double steps = static_cast<long double>(kLongestRun);
   const long double n2 = static_cast<long double>(n()) * n();
-  if (static_cast<long double>(spec_.a) * zmax * steps > kHalfMax)
+  if (static_cast<long double>(spec_.a) * zmax * window > kHalfMax)
     r_.fail(overflow_.a ? *overflow_.a : *overflow_.x0,
-            "a * z summed over a run can overflow a double (z can reach " +
+            "a * z summed over a horizon can overflow a double (z can reach " +
                 format_number(static_cast<double>(zmax)) + "); make a or the spread of x0 smaller");
-  if (overflow_.b && static_cast<long double>(spec_.b) * n2 * steps > kHalfMax)
-    r_.fail(*overflow_.b, "b * c(G) summed over a run can overflow a double");
+  if (static_cast<long double>(spec_.b) * n2 * window > kHalfMax)
+    r_.fail(overflow_.b ? *overflow_.b : *overflow_.x0,
+            "b * c(G) summed over a horizon can overflow a double");
   for (const auto& energy : overflow_.energy) {
     if (!energy) continue;
     const long double kappa = r_.number(energy->kappa);

@@ -798,8 +798,8 @@ defender: {strategy: none}
       {"StatesWhoseDisagreementOverflows",
        kTop + "network: {agents: 2, edges: [[0, 1]], weights: 0.25, x0: [1e200, -1e200]}\n" + kIdle,
        "network.x0", 3, "the disagreement z overflows"},
-      {"UtilityWeightThatOverflowsOverARun", kTop + kNet + kIdle + "utility: {a: 1e300}\n",
-       "utility.a", 6, "a * z summed over a run can overflow"},
+      {"UtilityWeightThatOverflowsOverAHorizon", kTop + kNet + kIdle + "utility: {a: 1e307}\n",
+       "utility.a", 6, "a * z summed over a horizon can overflow"},
       {"SupplyRateThatOverflows", kTop + kNet + R"(attacker:
   strategy: scripted
   energy: {kappa: 2, rho: 1e308}
