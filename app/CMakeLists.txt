@@ -1,4 +1,4 @@
-# The application, one folder per concern, bottom up: errors <- scenario <- cosim <- trace
+# The application, one folder per concern, bottom up: errors, text <- scenario <- cosim <- trace
 # (the recorder) <- run <- analyze <- cli (the subcommands and the `jamsim` executable).
 configure_file(cli/version.hpp.in ${CMAKE_BINARY_DIR}/generated/app/version.hpp @ONLY)
 add_library(jamsim_version INTERFACE)
@@ -6,8 +6,12 @@ target_include_directories(jamsim_version INTERFACE $<BUILD_INTERFACE:${CMAKE_BI
 
 jamsim_library(jamsim_errors app/errors)
 
-jamsim_library(jamsim_scenario app/scenario scenario/scenario_loader.cpp)
-target_link_libraries(jamsim_scenario PUBLIC jamsim_players jamsim_errors PRIVATE yaml-cpp)
+jamsim_library(jamsim_text app/text)
+
+jamsim_library(jamsim_scenario app/scenario scenario/yaml_reader.cpp scenario/scenario_loader.cpp
+               scenario/scenario_network.cpp scenario/scenario_script.cpp)
+target_link_libraries(jamsim_scenario PUBLIC jamsim_players jamsim_errors jamsim_text
+                      PRIVATE yaml-cpp)
 
 jamsim_library(jamsim_cosim app/cosim cosim/peer_link.cpp cosim/cosim_session.cpp
                cosim/external_swarm.cpp)

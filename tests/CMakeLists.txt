@@ -33,12 +33,14 @@ jamsim_test(players/process/test_player_process.cpp jamsim_run jamsim_version)
 
 jamsim_test(app/scenario/test_scenario_loader.cpp jamsim_scenario)
 jamsim_test(app/scenario/test_scenario_errors.cpp jamsim_scenario)
+jamsim_test(app/scenario/test_yaml_reader.cpp jamsim_scenario)
 jamsim_test(app/cosim/test_cosim.cpp jamsim_run)
 jamsim_test(app/run/test_golden_traces.cpp jamsim_run)
 jamsim_test(app/run/test_plots.cpp jamsim_run)
 jamsim_test(app/run/test_planner_properties.cpp jamsim_run)
 jamsim_test(app/analyze/test_analysis.cpp jamsim_analyze jamsim_cli)
 jamsim_test(app/cli/test_commands.cpp jamsim_cli)
+jamsim_test(app/cli/test_input_boundary.cpp jamsim_cli jamsim_version)
 
 # A test file not listed above still builds and runs (against the whole application), so a new
 # test is never silently skipped; list it above with its smallest library.

@@ -18,6 +18,7 @@
 #include "app/errors/exit_status.hpp"
 #include "app/errors/input_error.hpp"
 #include "app/scenario/scenario.hpp"
+#include "app/text/text.hpp"
 #include "app/trace/recorder.hpp"
 
 namespace jamsim {
@@ -1121,7 +1122,7 @@ int analyze(const AnalyzeCommand& cmd, std::ostream& out, std::ostream& err) {
   if (cmd.json) {
     Json j;
     j["scenario"] = s.name;
-    j["scenario_path"] = s.path;
+    j["scenario_path"] = escape_invalid_utf8(s.path);
     j["mode"] = node_mode ? "node" : "edge";
     j["agents"] = facts.n;
     j["edges"] = facts.m;
