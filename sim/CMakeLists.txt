@@ -7,11 +7,13 @@ target_link_libraries(jamsim_kernel PUBLIC Eigen3::Eigen PRIVATE jamsim_warnings
 add_library(jamsim_sim
   scenario_loader.cpp
   recorder.cpp
+  line_writer.cpp
   simulation.cpp
   peer_link.cpp
   cosim_session.cpp
   external_swarm.cpp
   trace_reader.cpp
+  trace_record.cpp
   commands.cpp
   analyze.cpp
 )

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <optional>
@@ -19,6 +20,7 @@
 #include "sim/input_error.hpp"
 #include "sim/recorder.hpp"
 #include "sim/scenario.hpp"
+#include "sim/trace_record.hpp"
 
 namespace jamsim {
 namespace {
@@ -51,11 +53,9 @@ std::string list_text(const std::optional<std::vector<int>>& v) {
   return v ? fmt::format("[{}]", fmt::join(*v, ", ")) : std::string("not computed");
 }
 
-// Bad trace input, reported like a scenario error (exit status 2).
-class TraceError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+// Bad trace input, reported like a scenario error (exit status 2): the shared reader's error, so
+// `analyze --trace` and `jamsim trace` refuse a line alike.
+using TraceError = TraceInputError;
 
 // ---------------------------------------------------------------------------------------------
 // What the scenario is, in the paper's terms.
@@ -236,6 +236,7 @@ struct Run {
   std::optional<int> state_groups;
   Json x_final;
   std::vector<std::string> errors;
+  std::vector<std::string> warnings;  // how an unfinished trace ends (the reader's)
 
   // Derived from the step records.
   std::vector<std::vector<int>> clusters;
@@ -258,94 +259,90 @@ Mask mask_of(const Json& list, int limit, const std::string& where) {
   Mask m = 0;
   for (const Json& item : list) {
     if (!item.is_number_integer()) throw TraceError(where + ": expected integer indices");
-    const int i = item.get<int>();
+    const auto i = item.get<std::int64_t>();
     if (i < 0 || i >= limit)
       throw TraceError(where + ": index " + std::to_string(i) + " out of range");
-    m |= bit(i);
+    m |= bit(static_cast<int>(i));
   }
   return m;
 }
 
-StepRow parse_step(const Json& j, const GameSpec& g, const std::string& where) {
-  StepRow r;
+// A count read as an int: a value that does not fit is bad input; one that fits but is wrong is
+// left to the trace checks, which report it loudly.
+int int_field(const TraceRecord& r, const std::string& field) {
+  const std::int64_t v = r.integer(field);
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+    r.fail(field, "out of range");
+  return static_cast<int>(v);
+}
+
+StepRow parse_step(const TraceRecord& r, const GameSpec& g, const std::string& where) {
+  StepRow row;
   const int m = g.graph.edge_count();
   const int n = g.graph.agents();
-  r.k = j.at("k").get<Step>();
-  r.attack.normal = mask_of(j.at("normal"), m, where + ": normal");
-  r.attack.strong = mask_of(j.at("strong"), m, where + ": strong");
+  row.k = r.integer("k");
+  row.attack.normal = mask_of(r.at("normal"), m, where + ": normal");
+  row.attack.strong = mask_of(r.at("strong"), m, where + ": strong");
   if (g.mode == AttackMode::node) {
-    r.attack.normal_nodes = mask_of(j.at("normal_nodes"), n, where + ": normal_nodes");
-    r.attack.strong_nodes = mask_of(j.at("strong_nodes"), n, where + ": strong_nodes");
+    row.attack.normal_nodes = mask_of(r.at("normal_nodes"), n, where + ": normal_nodes");
+    row.attack.strong_nodes = mask_of(r.at("strong_nodes"), n, where + ": strong_nodes");
   }
-  r.recover = mask_of(j.at("recover"), m, where + ": recover");
-  r.active = mask_of(j.at("active"), m, where + ": active");
-  r.components = j.at("components").get<int>();
-  r.spent_a = j.at("spent_A").get<double>();
-  r.spent_d = j.at("spent_D").get<double>();
-  r.supply_a = j.at("supply_A").get<double>();
-  r.supply_d = j.at("supply_D").get<double>();
-  r.wasted_d = j.at("wasted_D").get<double>();
-  return r;
+  row.recover = mask_of(r.at("recover"), m, where + ": recover");
+  row.active = mask_of(r.at("active"), m, where + ": active");
+  row.components = int_field(r, "components");
+  row.spent_a = r.number("spent_A");
+  row.spent_d = r.number("spent_D");
+  row.supply_a = r.number("supply_A");
+  row.supply_d = r.number("supply_D");
+  row.wasted_d = r.number("wasted_D");
+  return row;
+}
+
+std::optional<int> summary_count(const TraceRecord& r, const std::string& field) {
+  if (!r.has(field)) return std::nullopt;
+  return int_field(r, field);
+}
+
+void read_record(const TraceRecord& r, const Scenario& s, Run& run) {
+  const GameSpec& g = *s.game;
+  const std::string where = fmt::format("{}:{}", run.file, r.line());
+  const std::string& type = r.type();
+  if (type == "header") {
+    Json edges = Json::array();
+    for (const Edge& e : g.graph.edges()) edges.push_back({e.u, e.v});
+    const std::string mode = g.mode == AttackMode::node ? "node" : "edge";
+    if (r.integer("agents") != g.graph.agents() || r.at("edges") != edges ||
+        r.string_or("mode", "edge") != mode)
+      throw TraceError(where + ": the trace was written for another graph or attack mode than " +
+                       s.path);
+    run.scenario_sha1 = r.string_or("scenario_sha1", "");
+    run.sha1_matches = run.scenario_sha1 == sha1_hex(s.text);
+  } else if (type == "step") {
+    StepRow row = parse_step(r, g, where);
+    if (row.k != static_cast<Step>(run.steps.size()))
+      throw TraceError(
+          fmt::format("{}: step {} where step {} was expected", where, row.k, run.steps.size()));
+    run.steps.push_back(row);
+  } else if (type == "summary") {
+    run.has_summary = true;
+    run.complete = r.boolean_or("complete", false);
+    run.window = r.integer_or("window", 0);
+    run.summary_clusters = summary_count(r, "clusters");
+    run.state_groups = summary_count(r, "state_groups");
+    if (r.has("state_group_members")) run.state_group_members = r.at("state_group_members");
+    if (r.has("x_final")) run.x_final = r.at("x_final");
+  } else if (type == "error") {
+    run.errors.push_back(r.string_or("message", ""));
+  }
 }
 
 // Reads a trace and checks that it belongs to the scenario's graph. Throws TraceError.
 Run read_trace(const std::string& path, const Scenario& s) {
-  std::ifstream in(path);
-  if (!in) throw TraceError(path + ": cannot read file");
-  const GameSpec& g = *s.game;
   Run run;
   run.file = path;
-  bool has_header = false;
-  std::string line;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty()) continue;
-    const std::string where = fmt::format("{}:{}", path, number);
-    Json j;
-    try {
-      j = Json::parse(line);
-    } catch (const Json::parse_error& e) {
-      throw TraceError(where + ": not a JSON object: " + e.what());
-    }
-    if (!j.is_object() || !j.contains("type") || !j["type"].is_string())
-      throw TraceError(where + ": a trace event needs a string \"type\"");
-    const std::string type = j["type"].get<std::string>();
-    try {
-      if (type == "header") {
-        has_header = true;
-        Json edges = Json::array();
-        for (const Edge& e : g.graph.edges()) edges.push_back({e.u, e.v});
-        const std::string mode = g.mode == AttackMode::node ? "node" : "edge";
-        if (j.at("agents").get<int>() != g.graph.agents() || j.at("edges") != edges ||
-            j.value("mode", std::string("edge")) != mode)
-          throw TraceError(
-              where + ": the trace was written for another graph or attack mode than " + s.path);
-        run.scenario_sha1 = j.value("scenario_sha1", std::string());
-        run.sha1_matches = run.scenario_sha1 == sha1_hex(s.text);
-      } else if (type == "step") {
-        if (!has_header) throw TraceError(where + ": a step record before the header");
-        StepRow r = parse_step(j, g, where);
-        if (r.k != static_cast<Step>(run.steps.size()))
-          throw TraceError(
-              fmt::format("{}: step {} where step {} was expected", where, r.k, run.steps.size()));
-        run.steps.push_back(r);
-      } else if (type == "summary") {
-        run.has_summary = true;
-        run.complete = j.value("complete", false);
-        run.window = j.value("window", Step{0});
-        if (j.contains("clusters")) run.summary_clusters = j.at("clusters").get<int>();
-        if (j.contains("state_groups")) run.state_groups = j.at("state_groups").get<int>();
-        if (j.contains("state_group_members")) run.state_group_members = j["state_group_members"];
-        if (j.contains("x_final")) run.x_final = j["x_final"];
-      } else if (type == "error") {
-        run.errors.push_back(j.value("message", std::string()));
-      }
-    } catch (const Json::exception& e) {
-      throw TraceError(where + ": " + type + " record: " + e.what());
-    }
-  }
-  if (!has_header) throw TraceError(path + ": no header record (is this a jamsim trace?)");
+  TraceReader reader(path);
+  while (const auto r = reader.next()) read_record(*r, s, run);
+  run.warnings = reader.warnings();
   return run;
 }
 
@@ -357,8 +354,8 @@ void derive(Run& run, const Scenario& s, const GraphFacts& facts) {
   const auto from = static_cast<std::size_t>(total - run.window_length);
   std::vector<Mask> recent;
   for (std::size_t i = from; i < run.steps.size(); ++i) recent.push_back(run.steps[i].active);
-  run.clusters =
-      recent.empty() ? g.graph.components(g.graph.all_edges()) : union_clusters(g.graph, recent);
+  // No step: the union of no graphs has no edge, so every agent is its own cluster (MODEL.md 9).
+  run.clusters = union_clusters(g.graph, recent);
   for (const StepRow& r : run.steps)
     if (!g.graph.connected(r.active)) ++run.disconnected_steps;
   if (const StepRow* last = run.last()) {
@@ -894,6 +891,12 @@ void judge(Implication& im, const Run& run, const Context& c) {
     im.detail = "The result implies nothing here; the run has " + observed + ".";
     return;
   }
+  if (run.steps.empty()) {
+    // Every agent is its own cluster after no step (MODEL.md section 9): nothing was observed.
+    im.verdict = "not settled";
+    im.detail = "The run completed no step: run it to tell.";
+    return;
+  }
   if (im.prediction == Prediction::all_apart) {
     if (clusters == c.facts.n) {
       im.verdict = "consistent";
@@ -1103,6 +1106,7 @@ int analyze(const AnalyzeCommand& cmd, std::ostream& out, std::ostream& err) {
       err << e.what() << "\n";
       return kExitBadInput;
     }
+    for (const std::string& w : run->warnings) err << w << "\n";
     derive(*run, s, facts);
     for (Implication& im : implications) {
       judge(im, *run, ctx);

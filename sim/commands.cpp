@@ -6,6 +6,9 @@
 #include <spdlog/sinks/ostream_sink.h>
 #include <spdlog/spdlog.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <memory>
 
@@ -40,6 +43,64 @@ std::string state_text(const State& x) {
   return out + "]";
 }
 
+// Whether two paths name one existing file that is not a device ("-" is standard output).
+// Outputs are compared with the scenario and with each other by identity, not by name, so that a
+// link, another spelling or /dev/stdout cannot slip by; a device such as /dev/null may be shared.
+bool same_file(const std::string& a, const std::string& b) {
+  auto identify = [](const std::string& path, struct stat& st) {
+    const int rc = path == "-" ? ::fstat(STDOUT_FILENO, &st) : ::stat(path.c_str(), &st);
+    return rc == 0 && !S_ISCHR(st.st_mode);
+  };
+  struct stat sa {};
+  struct stat sb {};
+  return identify(a, sa) && identify(b, sb) && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
+
+// Why the outputs cannot be written as asked, or empty: an output that is the scenario would
+// destroy it, and two outputs in one file would interleave two formats.
+std::string same_file_problem(const RunCommand& cmd, const std::string& trace_path) {
+  const bool trace = !cmd.no_trace;
+  const bool series = !cmd.series.empty();
+  if (trace && same_file(trace_path, cmd.scenario))
+    return fmt::format("--trace {}: is the scenario file {}: refusing to overwrite it", trace_path,
+                       cmd.scenario);
+  if (series && same_file(cmd.series, cmd.scenario))
+    return fmt::format("--series {}: is the scenario file {}: refusing to overwrite it", cmd.series,
+                       cmd.scenario);
+  if (trace && series && same_file(cmd.series, trace_path))
+    return fmt::format("--series {}: is the same file as the trace {}: give them different files",
+                       cmd.series, trace_path);
+  return "";
+}
+
+// Closes the outputs and says what could not be written: a run whose output is lost has failed.
+bool close_outputs(FileLineWriter* trace, FileLineWriter* series, std::ostream& err) {
+  bool ok = true;
+  for (FileLineWriter* w : {trace, series}) {
+    if (w == nullptr) continue;
+    const std::string problem = w->close();
+    if (!problem.empty()) err << problem << "\n";
+    ok = ok && problem.empty();
+  }
+  return ok;
+}
+
+void print_summary(const RunCommand& cmd, const std::string& name, const RunSummary& summary,
+                   const std::string& trace_path, std::ostream& out) {
+  out << fmt::format("{}: {} steps\n", name, summary.steps);
+  out << fmt::format("clusters: {} {}\n", summary.clusters.size(), members(summary.clusters));
+  out << fmt::format("state groups: {} {}\n", summary.state_groups.size(),
+                     members(summary.state_groups));
+  out << "final states: " << state_text(summary.x_final) << "\n";
+  out << fmt::format("energy: attacker spent {:g}, defender spent {:g}, defender wasted {:g}\n",
+                     summary.spent[0], summary.spent[1], summary.wasted_defender);
+  out << fmt::format("decisions: attacker {}, defender {}\n", summary.decisions[0],
+                     summary.decisions[1]);
+  if (cmd.verbosity > 0 || !cmd.no_trace)
+    if (!cmd.no_trace && trace_path != "-") out << "trace: " << trace_path << "\n";
+  if (!cmd.series.empty() && cmd.series != "-") out << "series: " << cmd.series << "\n";
+}
+
 }  // namespace
 
 int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err) {
@@ -72,6 +133,10 @@ int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err) {
   std::unique_ptr<FileLineWriter> trace;
   std::unique_ptr<FileLineWriter> series;
   const std::string trace_path = cmd.trace.empty() ? scenario.name + ".trace.jsonl" : cmd.trace;
+  if (const std::string problem = same_file_problem(cmd, trace_path); !problem.empty()) {
+    err << problem << "\n";
+    return kExitBadInput;
+  }
   try {
     // The series first: if either cannot be opened, no trace file is left behind half-made.
     if (!cmd.series.empty()) series = std::make_unique<FileLineWriter>(cmd.series);
@@ -92,32 +157,28 @@ int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err) {
   options.command = cmd.command_line;
   options.log = log;
   RunSummary summary;
+  int status = kExitOk;
   try {
     summary = run_simulation(scenario, options, trace.get(), series.get());
   } catch (const PlannerLimitError& e) {
     err << cmd.scenario << ": planner.node_limit: " << e.what() << "\n";
-    return kExitBadInput;
+    status = kExitRunFailed;
   } catch (const PeerError& e) {
-    // A peer's bad or missing reply is bad input from outside jamsim, not an internal fault.
+    // A peer's bad or missing reply is a failure from outside jamsim, not an internal fault.
     err << cmd.scenario << ": " << e.what() << "\n";
-    return kExitBadInput;
+    status = kExitRunFailed;
   } catch (const std::exception& e) {
     err << cmd.scenario << ": internal error: " << e.what() << "\n";
+    status = kExitInternal;
+  }
+  // A run whose trace or series could not be written has failed, whatever else it did.
+  if (!close_outputs(trace.get(), series.get(), err)) return kExitInternal;
+  if (status != kExitOk || cmd.verbosity < 0) return status;
+  print_summary(cmd, scenario.name, summary, trace_path, out);
+  if (!out.flush()) {
+    err << "standard output: cannot write\n";
     return kExitInternal;
   }
-  if (cmd.verbosity < 0) return kExitOk;
-  out << fmt::format("{}: {} steps\n", scenario.name, summary.steps);
-  out << fmt::format("clusters: {} {}\n", summary.clusters.size(), members(summary.clusters));
-  out << fmt::format("state groups: {} {}\n", summary.state_groups.size(),
-                     members(summary.state_groups));
-  out << "final states: " << state_text(summary.x_final) << "\n";
-  out << fmt::format("energy: attacker spent {:g}, defender spent {:g}, defender wasted {:g}\n",
-                     summary.spent[0], summary.spent[1], summary.wasted_defender);
-  out << fmt::format("decisions: attacker {}, defender {}\n", summary.decisions[0],
-                     summary.decisions[1]);
-  if (cmd.verbosity > 0 || !cmd.no_trace)
-    if (!cmd.no_trace && trace_path != "-") out << "trace: " << trace_path << "\n";
-  if (!cmd.series.empty() && cmd.series != "-") out << "series: " << cmd.series << "\n";
   return kExitOk;
 }
 

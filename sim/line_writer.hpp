@@ -1,9 +1,9 @@
-// Where trace and series lines go. A file writer flushes every line, so a crash loses at most the
-// line being written; tests hand the recorder an in-memory writer instead.
+// Where trace and series lines go. A file writer hands each line, newline included, to the
+// kernel in one write(2) and keeps no buffer, so a kill loses nothing written and leaves whole
+// lines (Linux may cut a write that crosses a page when the writer is killed: the trace readers
+// report such a last line). Tests hand the recorder an in-memory writer instead.
 #pragma once
 
-#include <cstdio>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -19,24 +19,26 @@ class LineWriter {
 class FileLineWriter final : public LineWriter {
  public:
   // "-" is standard output. Throws std::runtime_error when the file cannot be opened.
-  explicit FileLineWriter(const std::string& path)
-      : file_(path == "-" ? stdout : std::fopen(path.c_str(), "w")), owned_(path != "-") {
-    if (file_ == nullptr) throw std::runtime_error("cannot open " + path + " for writing");
-  }
+  explicit FileLineWriter(const std::string& path);
   FileLineWriter(const FileLineWriter&) = delete;
   FileLineWriter& operator=(const FileLineWriter&) = delete;
-  ~FileLineWriter() override {
-    if (owned_) std::fclose(file_);
-  }
-  void write_line(std::string_view line) override {
-    std::fwrite(line.data(), 1, line.size(), file_);
-    std::fputc('\n', file_);
-    std::fflush(file_);
-  }
+  ~FileLineWriter() override;
+
+  // Never throws (it runs inside the kernel's loop): the run goes on, and close() reports the
+  // first failure.
+  void write_line(std::string_view line) override;
+
+  // Closes the file, once. Empty when every line was written, else "PATH: cannot write: why".
+  std::string close();
 
  private:
-  std::FILE* file_;
+  void fail(int code);
+
+  std::string path_;
+  int fd_;
   bool owned_;
+  std::string line_;  // the line and its newline, for one write
+  std::string error_;
 };
 
 class MemoryLineWriter final : public LineWriter {

@@ -64,20 +64,27 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : jamsim::kExitBadInput;
   }
 
+  // Whatever a command printed must have reached standard output: a failed write is no success.
+  const auto printed = [](int status) {
+    if (std::cout.flush()) return status;
+    std::cerr << "jamsim: standard output: cannot write\n";
+    return jamsim::kExitInternal;
+  };
   try {
     if (*run_cmd) {
       if (*steps_opt) run.steps = steps;
       run.verbosity = quiet ? -1 : (verbose ? 1 : 0);
-      return jamsim::run_command(run, std::cout, std::cerr);
+      return printed(jamsim::run_command(run, std::cout, std::cerr));
     }
-    if (*validate_cmd) return jamsim::validate_command(validate_path, std::cout, std::cerr);
+    if (*validate_cmd)
+      return printed(jamsim::validate_command(validate_path, std::cout, std::cerr));
     if (*trace_cmd) {
       if (*player_opt) trace.player = player;
       if (*from_opt) trace.from = from;
       if (*to_opt) trace.to = to;
-      return jamsim::trace_command(trace, std::cout, std::cerr);
+      return printed(jamsim::trace_command(trace, std::cout, std::cerr));
     }
-    if (*analyze_cmd) return jamsim::analyze_command(analyze, std::cout, std::cerr);
+    if (*analyze_cmd) return printed(jamsim::analyze_command(analyze, std::cout, std::cerr));
   } catch (const std::exception& e) {
     std::cerr << "jamsim: internal error: " << e.what() << "\n";
     return jamsim::kExitInternal;

@@ -288,10 +288,10 @@ void Recorder::finish(Kernel& kernel) {
   summary_.error = kernel.failure();
   const auto window = static_cast<std::size_t>(summary_window(scenario_));
   const std::size_t from = active_history_.size() > window ? active_history_.size() - window : 0;
+  // After no step the union has no edge: every agent is its own cluster (MODEL.md section 9).
   summary_.clusters = union_clusters(
       graph, std::vector<Mask>(active_history_.begin() + static_cast<std::ptrdiff_t>(from),
                                active_history_.end()));
-  if (active_history_.empty()) summary_.clusters = graph.components(graph.all_edges());
   const double tol = scenario_.summary.cluster_tol > 0 ? scenario_.summary.cluster_tol
                                                        : default_cluster_tolerance(scenario_.x0);
   summary_.state_groups = state_groups(x_, tol);

@@ -17,11 +17,13 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "players/external_strategy.hpp"
+#include "sim/commands.hpp"
 #include "sim/external_swarm.hpp"
 #include "sim/line_writer.hpp"
 #include "sim/peer_link.hpp"
@@ -376,6 +378,29 @@ TEST_F(Cosim, PeerThatNeverJoinsAbortsAfterTheJoinTimeout) {
   expect_aborted(run, "attacker peer: did not join within 0.5 s (join_timeout)");
   EXPECT_LT(run.seconds, 5.0);
   EXPECT_GE(run.seconds, 0.45);
+}
+
+// Through the command: the run started (its trace is kept, closed by the error and the summary)
+// and failed, which is neither bad input (2, nothing written) nor an internal error (1).
+TEST(CosimExitStatus, AbortedRunHasItsOwnExitStatus) {
+  TempDir dir;
+  const std::string ep = dir.unix_endpoint("nobody.sock");
+  RunCommand cmd;
+  cmd.scenario = (dir.path() / "cosim.yaml").string();
+  cmd.trace = (dir.path() / "cosim.jsonl").string();
+  std::ofstream(cmd.scenario) << kTop + network() + external("attacker", ep, "", 2, 0.2) +
+                                     kScriptedDefender;
+  std::ostringstream out, err;
+  EXPECT_EQ(run_command(cmd, out, err), kExitRunFailed);
+  EXPECT_EQ(kExitRunFailed, 3);
+  EXPECT_THAT(err.str(), HasSubstr("attacker peer: did not join within 0.2 s"));
+  std::ifstream in(cmd.trace);
+  std::vector<Json> events;
+  for (std::string line; std::getline(in, line);) events.push_back(Json::parse(line));
+  ASSERT_EQ(events.size(), 3u) << "header, error, summary";
+  EXPECT_EQ(events[1]["type"], "error");
+  EXPECT_EQ(events[2]["type"], "summary");
+  EXPECT_EQ(events[2]["complete"], false);
 }
 
 TEST_F(Cosim, MalformedReplyAbortsWithTheTraceIntactUpToIt) {
