@@ -140,6 +140,11 @@ int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err) {
   try {
     // The series first: if either cannot be opened, no trace file is left behind half-made.
     if (!cmd.series.empty()) series = std::make_unique<FileLineWriter>(cmd.series);
+    // Now that the series exists, a trace path that did not exist before can be compared too.
+    if (series != nullptr && !cmd.no_trace && same_file(trace_path, cmd.series))
+      throw std::runtime_error(
+          fmt::format("--series {}: is the same file as the trace {}: give them different files",
+                      cmd.series, trace_path));
     if (!cmd.no_trace) trace = std::make_unique<FileLineWriter>(trace_path);
   } catch (const std::exception& e) {
     if (series != nullptr && cmd.series != "-") {

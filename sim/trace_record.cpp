@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <utility>
@@ -102,6 +103,10 @@ std::string shortened(std::string text) {
 }
 
 std::string described(const Json& v) {
+  // An integer beyond 64 bits is read as floating point: say so rather than show 1e+20.
+  if (v.is_number_float() && std::abs(v.get<double>()) >= 0x1p63 &&
+      v.get<double>() == std::floor(v.get<double>()))
+    return "an integer beyond 64 bits";
   if (v.is_number()) return "the number " + shortened(v.dump());
   return std::string("a ") + v.type_name();
 }

@@ -21,9 +21,10 @@ class TraceInputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// A line longer than this is refused: it bounds the memory a read takes (the parsed line needs up
-// to about ten times its length). jamsim's own lines hold one state, one plan or the header.
-inline constexpr std::size_t kTraceMaxLineBytes = std::size_t{16} << 20;
+// A line longer than this is refused: it bounds the memory a read takes (a line made only of
+// empty lists takes about 30 times its length to parse, one of numbers about 5 times). jamsim's own
+// lines hold one state, one plan or the header: far less, unless a plan commits to 200,000 steps.
+inline constexpr std::size_t kTraceMaxLineBytes = std::size_t{8} << 20;
 // Deeper nesting is refused while parsing: jamsim writes at most 5 levels, and copying or
 // comparing a value recurses once per level.
 inline constexpr int kTraceMaxDepth = 64;

@@ -227,11 +227,11 @@ TEST(TraceReading, OverlongLineIsRefusedBeforeItIsRead) {
   TempDir dir;
   std::vector<std::string> lines = waste_trace_lines(dir);
   lines.insert(lines.begin() + 1,
-               "{\"type\":\"note\",\"text\":\"" + std::string(std::size_t{17} << 20, 'a') + "\"}");
+               "{\"type\":\"note\",\"text\":\"" + std::string(std::size_t{9} << 20, 'a') + "\"}");
   const std::string file = write_file(dir.file("long.jsonl"), joined(lines));
   for (const Ran& r : every_reader(file)) {
     EXPECT_EQ(r.status, kExitBadInput);
-    EXPECT_THAT(r.err, HasSubstr(file + ":2: the line is longer than 16 MiB"));
+    EXPECT_THAT(r.err, HasSubstr(file + ":2: the line is longer than 8 MiB"));
   }
 }
 
@@ -475,13 +475,18 @@ TEST(TraceWriting, OutputThatIsTheInputIsRefused) {
     EXPECT_EQ(read_file(scenario), text) << "the scenario was written";
     EXPECT_FALSE(fs::exists(other)) << "an output was written before the refusal";
   }
-  // Two outputs in one file, though it exists already.
-  write_file(other, "keep");
+  // Two outputs in one file, new (and spelt two ways) or not.
   RunCommand cmd;
   cmd.scenario = scenario;
   cmd.trace = other;
+  cmd.series = dir.path() + "/./out.jsonl";
+  Ran r = run(cmd);
+  EXPECT_EQ(r.status, kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("--series " + cmd.series + ": is the same file as the trace"));
+  EXPECT_FALSE(fs::exists(other)) << "the output made for the comparison is left behind";
+  write_file(other, "keep");
   cmd.series = other;
-  const Ran r = run(cmd);
+  r = run(cmd);
   EXPECT_EQ(r.status, kExitBadInput);
   EXPECT_THAT(r.err, HasSubstr("--series " + other + ": is the same file as the trace"));
   EXPECT_EQ(read_file(other), "keep");
@@ -489,6 +494,36 @@ TEST(TraceWriting, OutputThatIsTheInputIsRefused) {
   cmd.trace = "/dev/null";
   cmd.series = "/dev/null";
   EXPECT_EQ(run(cmd).status, kExitOk);
+}
+
+// A decision in mid-run over planner.node_limit stops a run that has started: exit 3 and the
+// trace kept (closed by the error and the summary), never exit 2 with a file left behind. Which
+// limits fail in mid-run is the planner's business: the test looks for one.
+TEST(TraceWriting, MidRunPlannerLimitIsAnAbortedRun) {
+  TempDir dir;
+  const std::string base = read_file(kScenarios + "paper-case-1.yaml");
+  int aborted = 0;
+  for (int limit = 1; limit <= 40; ++limit) {
+    SCOPED_TRACE("node_limit " + std::to_string(limit));
+    RunCommand cmd;
+    cmd.scenario = write_file(dir.file("limited.yaml"),
+                              base + "planner: {node_limit: " + std::to_string(limit) + "}\n");
+    cmd.trace = dir.file("limited-" + std::to_string(limit) + ".jsonl");
+    cmd.steps = 6;
+    cmd.verbosity = -1;
+    const Ran r = run(cmd);
+    ASSERT_TRUE(r.status == kExitOk || r.status == kExitBadInput || r.status == kExitRunFailed)
+        << r.status << ": " << r.err;
+    EXPECT_EQ(fs::exists(cmd.trace), r.status != kExitBadInput) << r.err;
+    if (r.status != kExitRunFailed) continue;
+    ++aborted;
+    EXPECT_THAT(r.err, HasSubstr("planner.node_limit"));
+    const std::vector<std::string> lines = lines_of(read_file(cmd.trace));
+    ASSERT_GE(lines.size(), 3u);
+    EXPECT_EQ(Json::parse(lines[lines.size() - 2])["type"], "error");
+    EXPECT_EQ(Json::parse(lines.back())["complete"], false);
+  }
+  EXPECT_GT(aborted, 0) << "no limit failed in mid-run: the test proves nothing";
 }
 
 // ----- the summary
