@@ -154,9 +154,9 @@ std::string without_id(const std::string& what) {
 
 struct TooDeep {};
 
-// Parses one line, bounding the nesting while parsing (a deep value would be copied and compared
-// recursively later). Errors name the field being read when there is one.
-Json parse_line(const std::string& where, const std::string& text, bool first) {
+// Parses one line with a callback that bounds the nesting as it goes and remembers the key being
+// read, so that an error names the field. Throws TraceInputError on any error.
+Json parse_naming_the_field(const std::string& where, const std::string& text, bool first) {
   std::string key;
   auto bound = [&key](int depth, Json::parse_event_t event, Json& parsed) {
     if (event == Json::parse_event_t::key && parsed.is_string()) key = parsed.get<std::string>();
@@ -177,6 +177,41 @@ Json parse_line(const std::string& where, const std::string& text, bool first) {
         "{}: {}not valid JSON{}: {}", where, first ? "not a jamsim trace: " : "",
         key.empty() ? "" : " (after field " + shortened(key) + ")", without_id(e.what())));
   }
+}
+
+// Whether a line nests at most kTraceMaxDepth deep, by a scan that skips strings: exact for valid
+// JSON, which is all that the plain parse after it accepts.
+bool nesting_within_bound(const std::string& text) {
+  int depth = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      in_string = c != '"';
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth >= kTraceMaxDepth + 1) return false;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return true;
+}
+
+// Parses one line, bounding its nesting before a deep value can be built (copying or comparing
+// one recurses once per level). The plain parse is the fast path (a parse with a callback takes
+// about twice as long); any failure is parsed again to name the field.
+Json parse_line(const std::string& where, const std::string& text, bool first) {
+  if (nesting_within_bound(text)) {
+    try {
+      return Json::parse(text);
+    } catch (const Json::exception&) {
+      // Reported below, with the field.
+    }
+  }
+  return parse_naming_the_field(where, text, first);
 }
 
 }  // namespace

@@ -221,6 +221,11 @@ TEST(TraceReading, DeeplyNestedTraceValueIsRefusedNotACrash) {
     EXPECT_EQ(r.status, kExitBadInput) << r.err;
     EXPECT_THAT(r.err, HasSubstr(file + ":1: x0: values nest deeper than"));
   }
+  // Brackets inside a string (a command line, say) are not nesting.
+  lines = waste_trace_lines(dir);
+  lines[0] = replaced(lines[0], "\"command\":\"", "\"command\":\"\\\"" + std::string(100, '['));
+  write_file(file, joined(lines));
+  for (const Ran& r : every_reader(file)) EXPECT_EQ(r.status, kExitOk) << r.err;
 }
 
 TEST(TraceReading, OverlongLineIsRefusedBeforeItIsRead) {
