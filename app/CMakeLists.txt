@@ -18,7 +18,7 @@ jamsim_library(jamsim_cosim app/cosim cosim/peer_link.cpp cosim/cosim_session.cp
 target_link_libraries(jamsim_cosim PUBLIC jamsim_scenario jamsim_agents_process Boost::boost
                       nlohmann_json::nlohmann_json Threads::Threads)
 
-jamsim_library(jamsim_trace app/trace trace/recorder.cpp)
+jamsim_library(jamsim_trace app/trace trace/recorder.cpp trace/line_writer.cpp trace/trace_record.cpp)
 target_link_libraries(jamsim_trace PUBLIC jamsim_cosim jamsim_players_process
                       nlohmann_json::nlohmann_json fmt::fmt PRIVATE jamsim_version)
 

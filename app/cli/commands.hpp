@@ -1,5 +1,6 @@
 // The jamsim subcommands, as functions the command line (app/cli/main.cpp) and tests call. Each
-// returns the process exit status: 0 ok, 2 bad input, 1 internal error.
+// returns the process exit status: 0 ok, 2 bad input (nothing written), 3 a run that started and
+// failed (its trace is kept), 1 internal error or an output that could not be written.
 #pragma once
 
 #include <optional>
