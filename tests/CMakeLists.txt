@@ -38,6 +38,8 @@ jamsim_test(app/run/test_golden_traces.cpp jamsim_run)
 jamsim_test(app/run/test_plots.cpp jamsim_run)
 jamsim_test(app/run/test_planner_properties.cpp jamsim_run)
 jamsim_test(app/analyze/test_analysis.cpp jamsim_analyze jamsim_cli)
+jamsim_test(app/analyze/test_implications.cpp jamsim_analyze)
+jamsim_test(app/analyze/test_trace_checks.cpp jamsim_analyze)
 jamsim_test(app/cli/test_commands.cpp jamsim_cli)
 
 # A test file not listed above still builds and runs (against the whole application), so a new
