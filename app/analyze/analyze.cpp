@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <stdexcept>
+#include <utility>
 
 #include "app/analyze/report.hpp"
 #include "app/analyze/trace_checks.hpp"
@@ -18,14 +19,16 @@ namespace {
 
 using namespace analysis;
 
-std::vector<std::string> inconsistent_ids(const Analysis& a) {
-  std::vector<std::string> ids;
+// The proven implications the run contradicts, then the failed checks, each with what it breaks.
+std::vector<std::pair<std::string, const char*>> contradictions(const Analysis& a) {
+  std::vector<std::pair<std::string, const char*>> out;
   for (std::size_t i = 0; i < a.verdicts.size(); ++i)
-    if (a.verdicts[i].loud) ids.push_back(a.implications[i].entry->id);
+    if (a.verdicts[i].loud)
+      out.emplace_back(a.implications[i].entry->id, "a proven result of the paper");
   if (a.run)
     for (const TraceCheck& c : a.run->checks)
-      if (!c.passed) ids.push_back("trace." + c.id);
-  return ids;
+      if (!c.passed) out.emplace_back("trace." + c.id, "a fact every run satisfies");
+  return out;
 }
 
 int analyze(const AnalyzeCommand& cmd, std::ostream& out, std::ostream& err) {
@@ -45,15 +48,15 @@ int analyze(const AnalyzeCommand& cmd, std::ostream& out, std::ostream& err) {
     a.run->checks = trace_checks(*a.run, *s.game, ctx.facts);
     for (const Implication& im : a.implications) a.verdicts.push_back(judge(im, *a.run, ctx));
   }
-  a.inconsistent = inconsistent_ids(a);
+  const auto found = contradictions(a);
+  for (const auto& [id, what] : found) a.inconsistent.push_back(id);
   if (cmd.json)
     write_json_report(a, out);
   else
     write_text_report(a, out);
-  for (const std::string& id : a.inconsistent)
-    err << fmt::format(
-        "jamsim analyze: INCONSISTENT: {} ({}): the run contradicts {}\n", id, cmd.trace,
-        id.rfind("trace.", 0) == 0 ? "a fact every run satisfies" : "a proven result of the paper");
+  for (const auto& [id, what] : found)
+    err << fmt::format("jamsim analyze: INCONSISTENT: {} ({}): the run contradicts {}\n", id,
+                       cmd.trace, what);
   return kExitOk;
 }
 
