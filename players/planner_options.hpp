@@ -1,13 +1,29 @@
 #pragma once
 
+#include <unistd.h>
+
 #include <cstddef>
 #include <cstdint>
 
 namespace jamsim {
 
+// A quarter of the machine's physical memory (sysconf), or 4 GiB when it cannot be read.
+inline std::uint64_t default_memory_limit() {
+  const long pages = sysconf(_SC_PHYS_PAGES);
+  const long page = sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || page <= 0) return std::uint64_t{4} << 30;
+  return static_cast<std::uint64_t>(pages) / 4 * static_cast<std::uint64_t>(page);
+}
+
 struct PlannerOptions {
-  // A decision that would expand more tree nodes than this is refused (PlannerLimitError).
+  // A decision that creates more tree nodes than this is refused (PlannerLimitError): one per
+  // move of its attacker move list, then the nodes it searches, the attacker moves it considers
+  // at them and the (attack, reply) pairs it reaches, merged or not, counted again when searched
+  // again (docs/model-choices.md). A list longer than the limit is refused before it is built.
   std::uint64_t node_limit = 20'000'000;
+  // A decision whose search holds more bytes than this (its move list and its scratch tables,
+  // measured as it grows) is refused the same way. Results never depend on it unless it is hit.
+  std::uint64_t memory_limit = default_memory_limit();
   // Threads the search runs on (results do not depend on it).
   int threads = 1;
   // Which rounds of children are searched in parallel (results do not depend on it; neither is

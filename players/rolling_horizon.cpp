@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdio>
 #include <cstring>
 #include <exception>
 #include <limits>
@@ -94,13 +95,23 @@ class MoveTables {
                      [&](std::uint32_t a, std::uint32_t b) { return all[a].cost > all[b].cost; });
     // A run meets few keys (the budget cycles with the attacker's spending); a bound keeps an
     // unusual one from growing without limit.
-    if (entries_.size() >= kMaxEntries) entries_.erase(entries_.begin());
+    // So does a cap on the moves kept: a decision's list is bounded by planner.node_limit, and
+    // sixteen of the largest kept would hold many times what one decision may.
+    while (!entries_.empty() &&
+           (entries_.size() >= kMaxEntries || kept_moves() + all.size() > kMaxKeptMoves))
+      entries_.erase(entries_.begin());
     entries_.emplace_back(std::move(key), table);
     return table;
   }
 
  private:
+  std::size_t kept_moves() const {
+    std::size_t n = 0;
+    for (const auto& entry : entries_) n += entry.second->moves->size();
+    return n;
+  }
   static constexpr std::size_t kMaxEntries = 16;
+  static constexpr std::size_t kMaxKeptMoves = std::size_t{1} << 20;
   std::mutex lock_;
   std::shared_ptr<const GameSpec> spec_;  // held, so that its address cannot be reused
   std::vector<std::pair<std::vector<int>, std::shared_ptr<const MoveTable>>> entries_;
@@ -204,24 +215,30 @@ struct Tables {
   }
 };
 
-// State shared by every worker of one plan(): the node count and the limit, the thread pool.
+// State shared by every worker of one plan(): the node counts and the limits, the thread pool.
 struct Shared {
   Shared(const JamGame& g, const MoveTable& moves, Eigen::Index dims, const PlannerOptions& options,
-         PlannerThreads* w)
+         PlannerThreads* w, std::uint64_t held)
       : tables(g, moves, dims),
         limit(options.node_limit),
+        memory_limit(options.memory_limit),
+        table_bytes(held),
         parallel_min_work(options.parallel_min_work),
         parallel_min_ns(options.parallel_min_ns),
         parallel_min_ns_subtrees(options.parallel_min_ns_subtrees),
         workers(w) {}
   Tables tables;
   std::uint64_t limit;
+  std::uint64_t memory_limit;
+  std::uint64_t table_bytes;  // the move table's
   std::size_t parallel_min_work;
   double parallel_min_ns;
   double parallel_min_ns_subtrees;
   PlannerThreads* workers;
   std::uint64_t parallel_rounds = 0;  // written by the planning thread only
   std::atomic<std::uint64_t> nodes{0};
+  std::atomic<std::uint64_t> created{0};  // what node_limit bounds
+  std::atomic<std::uint64_t> bytes{0};    // the workers' scratch, as each last measured it
   std::atomic<bool> failed{false};
 };
 
@@ -287,6 +304,10 @@ class ChildSet {
     }
   }
   double* state(std::uint32_t child) { return states_.data() + child * state_size_; }
+  std::size_t bytes() const {
+    return children.capacity() * sizeof(Child) + slots_.capacity() * sizeof(Slot) +
+           states_.capacity() * sizeof(double);
+  }
   std::vector<Child> children;
 
  private:
@@ -342,6 +363,9 @@ class MaskValues {
     count_ = 0;
   }
   std::size_t size() const { return count_; }
+  std::size_t bytes() const {
+    return table_.capacity() * sizeof(Direct) + slots_.capacity() * sizeof(Slot);
+  }
   // The value of `active`, computed by `value(active)` the first time it is asked for.
   template <class F>
   double get(Mask active, F&& value) {
@@ -471,6 +495,15 @@ struct Frame {
   std::vector<std::uint32_t> claim_order;  // a parallel round's children, largest first
   std::vector<std::pair<std::uint32_t, double>> bounded;  // solve_last: (attack, bound) pairs
   AttackerMove fixed;
+
+  std::size_t bytes() const {
+    return sizeof(Frame) + attacks.capacity() * sizeof(AttackState) +
+           replies.capacity() * sizeof(Reply) + reply_child.capacity() * sizeof(std::uint32_t) +
+           reply_value.capacity() * sizeof(double) + own.bytes() + other.bytes() +
+           picks.capacity() * sizeof(std::uint32_t) + batch.capacity() * sizeof(Request) +
+           claim_order.capacity() * sizeof(std::uint32_t) +
+           bounded.capacity() * sizeof(std::pair<std::uint32_t, double>);
+  }
 };
 
 // c of each active set met, by open addressing. c depends on the graph and the active set
@@ -491,6 +524,7 @@ class GroupIndexCache {
   double get(Mask active, F&& compute) {
     return values_.get(active, std::forward<F>(compute));
   }
+  std::size_t bytes() const { return values_.bytes(); }
 
  private:
   std::shared_ptr<const GameSpec> spec_;
@@ -507,7 +541,17 @@ struct Scratch {
   MaskValues leaves;               // of the node solve_last is valuing
   std::vector<double> leaf_state;  // a leaf's X[t+1], never read
   std::vector<double> claim_size;  // of search_batch
+
+  std::size_t bytes() const {
+    std::size_t b = groups.bytes() + leaves.bytes() +
+                    (leaf_state.capacity() + claim_size.capacity()) * sizeof(double);
+    for (const auto& f : frames) b += f->bytes();
+    return b;
+  }
 };
+// Scratch past this size is freed after its plan rather than kept: one huge decision should not
+// hold its memory for the rest of a run.
+constexpr std::size_t kKeptScratchBytes = std::size_t{256} << 20;
 thread_local std::vector<std::unique_ptr<Scratch>> spare_scratch;
 
 // One worker's search over one decision's game. A node is (X[t], spent_A, spent_D) at stage t of
@@ -538,20 +582,44 @@ class Search {
     while (frames.size() < static_cast<std::size_t>(max_depth))
       frames.push_back(std::make_unique<Frame>());
     scratch_->groups.use(t_.game.shared_spec());
+    // A created node costs at most a stage's payoff, about n^2 d / 2 operations: checks come
+    // every 2^22 of them at most.
+    const double work = static_cast<double>(t_.n) * t_.n * static_cast<double>(t_.d) + 64.0;
+    check_every_ = std::clamp<std::uint64_t>(static_cast<std::uint64_t>(4194304.0 / work), 1, 4096);
+    workers_ =
+        shared.workers != nullptr ? static_cast<std::uint64_t>(shared.workers->helpers) + 1 : 1;
+    check_at_ = std::clamp<std::uint64_t>(shared.limit / workers_, 1, check_every_);
   }
   Search(const Search&) = delete;
   Search& operator=(const Search&) = delete;
-  ~Search() { spare_scratch.push_back(std::move(scratch_)); }
+  ~Search() {
+    if (scratch_->bytes() <= kKeptScratchBytes) spare_scratch.push_back(std::move(scratch_));
+  }
 
   Result solve(const double* x, int depth, double spent_a, double spent_d, Step t, Step end,
                bool own, double lo, double hi);
-  // Moves this worker's uncounted nodes into the shared count; throws past the limit.
+  // Moves this worker's uncounted nodes into the shared counts; throws past a limit.
   void flush() {
-    const std::uint64_t total = s_.nodes.fetch_add(pending_, std::memory_order_relaxed) + pending_;
+    s_.nodes.fetch_add(pending_, std::memory_order_relaxed);
     pending_ = 0;
+    const std::uint64_t total =
+        s_.created.fetch_add(created_, std::memory_order_relaxed) + created_;
+    created_ = 0;
     if (total > s_.limit)
+      throw PlannerLimitError("the decision creates more than planner.node_limit = " +
+                              std::to_string(s_.limit) + " nodes");
+    const std::size_t now = held_bytes();
+    const std::uint64_t bytes = s_.bytes.fetch_add(now - published_, std::memory_order_relaxed) +
+                                (now - published_) + s_.table_bytes;
+    published_ = now;
+    if (bytes > s_.memory_limit)
       throw PlannerLimitError(
-          "the exact tree exceeds planner.node_limit = " + std::to_string(s_.limit) + " nodes");
+          "the decision holds " + std::to_string(bytes) +
+              " bytes, more than planner.memory_limit = " + std::to_string(s_.memory_limit),
+          "planner.memory_limit");
+    // The next check comes at the limit, or sooner when other workers share what is left.
+    const std::uint64_t left = total < s_.limit ? s_.limit - total : 0;
+    check_at_ = std::clamp<std::uint64_t>(left / workers_, 1, check_every_);
   }
   void set_helpers(std::vector<Search*> helpers) { helpers_ = std::move(helpers); }
 
@@ -577,13 +645,26 @@ class Search {
   };
 
   void count_node() {
-    if (++pending_ >= 4096) {
-      if (s_.failed.load(std::memory_order_relaxed)) throw Abandoned{};
-      flush();
-    }
+    ++pending_;
+    create(1);
+  }
+  // Counts k created nodes. The counter is all the hot path pays: the limits are checked once
+  // check_at_ nodes have been created since the last check (at most check_every_, whose work
+  // takes a millisecond or two).
+  void create(std::uint64_t k) {
+    created_ += k;
+    if (created_ >= check_at_) [[unlikely]]
+      check();
+  }
+  [[gnu::noinline]] void check() {
+    if (s_.failed.load(std::memory_order_relaxed)) throw Abandoned{};
+    flush();
+  }
+  std::size_t held_bytes() const {
+    return scratch_->bytes() + leaves_x_.capacity() * sizeof(double);
   }
   Frame& frame(int depth) { return *scratch_->frames[static_cast<std::size_t>(depth)]; }
-  void list_replies(Frame& f, const MoveLinks& links, int fit) const;
+  void list_replies(Frame& f, const MoveLinks& links, int fit);
   static void add_reply(Frame& f, Mask r, int count) { f.replies.push_back({r, count}); }
   Progress defender_choice(const Node& nd, Frame& f, ChildSet& set, const AttackerMove& mv,
                            const MoveLinks& links, bool key_energies, std::uint32_t first,
@@ -615,12 +696,28 @@ class Search {
   // plan, so the table is never reused across plans, whose rules differ.
   std::vector<double> leaves_x_;
   std::uint64_t pending_ = 0;
+  std::uint64_t created_ = 0;   // created since the last flush
+  std::uint64_t check_at_ = 1;  // check the limits when created_ reaches it
+  std::uint64_t check_every_ = 4096;
+  std::uint64_t workers_ = 1;
+  std::size_t published_ = 0;  // held_bytes() as last added to s_.bytes
   bool in_parallel_ = false;
   std::vector<Search*> helpers_;  // other workers' searches, used from depth 0 and 1 only
 };
 
 double Search::group_index(Mask active) {
   return scratch_->groups.get(active, [&](Mask a) { return t_.spec.graph.group_index(a); });
+}
+
+// The submasks of m with at most `left` edges, each with `high` added, in descending order, as
+// visit(r, count) while it returns true; false once it has returned false. Those with m's top
+// edge come first (they are all larger), so each call visits at least one: 2 calls a visit.
+template <class Visit>
+bool visit_small_submasks(Mask m, int left, Mask high, int count, Visit& visit) {
+  if (m == 0 || left == 0) return visit(high, count);
+  const Mask top = bit(63 - std::countl_zero(m));
+  if (!visit_small_submasks(m & ~top, left - 1, high | top, count + 1, visit)) return false;
+  return visit_small_submasks(m & ~top, left, high, count, visit);
 }
 
 // The defender's free moves, exactly as JamGame::defender_moves lists them but largest mask
@@ -644,6 +741,12 @@ void for_each_reply_down(const MoveLinks& links, int fit, Visit&& visit) {
     visit(Mask{0}, 0);
     return;
   }
+  // Many edges down and few affordable (a node attack on a hub): walking every submask would take
+  // 2^down steps for far fewer replies, so only those with at most `fit` edges are built.
+  if (links.down_count > 16 && fit < links.down_count) {
+    (void)visit_small_submasks(down, fit, 0, 0, visit);
+    return;
+  }
   // Submasks descending. The i-th in ascending order has as many bits as i: below 2^8 submasks a
   // table counts them, where the target's popcount is a dozen instructions (agents/mask.hpp).
   const bool small = links.down_count <= 8;
@@ -656,9 +759,10 @@ void for_each_reply_down(const MoveLinks& links, int fit, Visit&& visit) {
 }
 
 // The same replies appended to f.replies in JamGame::defender_moves' ascending order.
-void Search::list_replies(Frame& f, const MoveLinks& links, int fit) const {
+void Search::list_replies(Frame& f, const MoveLinks& links, int fit) {
   const auto first = static_cast<std::ptrdiff_t>(f.replies.size());
   for_each_reply_down(links, fit, [&](Mask r, int count) {
+    create(1);
     add_reply(f, r, count);
     return true;
   });
@@ -1013,16 +1117,19 @@ Progress Search::advance(const Node& nd, Frame& f, AttackState& a, double lo_a, 
     a.q_done = true;
     a.q_reply = q.reply;
     a.first = static_cast<std::uint32_t>(f.replies.size());
+    create(1);
     add_reply(f, q.reply, popcount(q.reply));
     f.reply_child.push_back(kUnlisted);
     a.last = a.first + 1;
   }
   if (!a.listed) {
     a.first = static_cast<std::uint32_t>(f.replies.size());
-    if (nd.defender_chooses)
+    if (nd.defender_chooses) {
       list_replies(f, a.links, nd.fit_d);
-    else
+    } else {
+      create(1);
       add_reply(f, nd.known_recover, popcount(nd.known_recover));
+    }
     a.last = static_cast<std::uint32_t>(f.replies.size());
     f.reply_child.resize(f.replies.size(), kUnlisted);
     a.listed = true;
@@ -1062,6 +1169,7 @@ Result Search::solve_last(const Node& nd, Frame& f, bool attacker_chooses,
     Valued a{Kind::exact, 0.0, 0};
     bool out = false;
     auto value = [&](Mask r, int count) {
+      create(1);
       const double w = leaf_value(nd, links.active(r));
       if (up(w) < floor) {
         a.kind = Kind::at_most;
@@ -1121,6 +1229,7 @@ Result Search::solve_last(const Node& nd, Frame& f, bool attacker_chooses,
     return nd.defender_chooses ? largest_reply(links, nd.fit_d) : nd.known_recover;
   };
   for (; next_attack != t_.by_cost.end(); ++next_attack) {
+    create(2);  // the attack and the leaf of its first reply
     const MoveLinks& links = t_.links[*next_attack];
     const double floor = floor_now();
     const double first = up(leaf_value(nd, links.active(first_reply(links))));
@@ -1187,10 +1296,14 @@ Result Search::solve(const double* x, int depth, double spent_a, double spent_d,
     }
   }
   auto next_attack = t_.by_cost.end();
-  auto push_attack = [&] { push_attack_state(f.attacks, t_, *next_attack++); };
+  auto push_attack = [&] {
+    create(1);
+    push_attack_state(f.attacks, t_, *next_attack++);
+  };
   if (attacker_chooses) {
     next_attack = t_.first_affordable(spent_a, t);
   } else {
+    create(1);
     f.attacks.emplace_back(&f.fixed, 0, MoveLinks::of(t_.spec.link, f.fixed.action));
   }
 
@@ -1369,11 +1482,58 @@ RollingHorizonPlanner::RollingHorizonPlanner(PlannerOptions options)
   if (options_.threads > 1) threads_ = std::make_shared<PlannerThreads>(options_.threads);
 }
 
+namespace {
+
+std::string fmt_count(double count) {
+  std::array<char, 32> text{};
+  std::snprintf(text.data(), text.size(), "%.4g", count);
+  return text.data();
+}
+
+// What one attacker move costs in a MoveTable (the move, its links, its place in the order) and
+// while the list is built (the normal sets of one strong set, at most the list's size).
+constexpr double kBytesPerMove = kPlannerBytesPerMove;
+static_assert(sizeof(AttackerMove) + sizeof(MoveLinks) + sizeof(std::uint32_t) + sizeof(Mask) <=
+              kBytesPerMove);
+
+std::string refusal(const Snapshot& snapshot, const PlannerLimitError& e) {
+  return std::string(to_string(snapshot.who)) + " decision at k=" + std::to_string(snapshot.k) +
+         ": " + e.what() +
+         "; shorten the horizon, lower the energy budget (fewer simultaneous actions) or raise " +
+         e.key();
+}
+
+// Refuses a decision whose move list alone passes a limit, before the list is built.
+void check_move_list(const Snapshot& snapshot, const PlannerOptions& options) {
+  const double count = attacker_move_count(snapshot);
+  if (count > static_cast<double>(options.node_limit))
+    throw PlannerLimitError(
+        refusal(snapshot, PlannerLimitError(fmt_count(count) +
+                                            " attacker moves are more than "
+                                            "planner.node_limit = " +
+                                            std::to_string(options.node_limit))));
+  if (count * kBytesPerMove > static_cast<double>(options.memory_limit))
+    throw PlannerLimitError(
+        refusal(snapshot, PlannerLimitError(fmt_count(count) +
+                                                " attacker moves would need more than "
+                                                "planner.memory_limit = " +
+                                                std::to_string(options.memory_limit) + " bytes",
+                                            "planner.memory_limit")),
+        "planner.memory_limit");
+}
+
+}  // namespace
+
 Plan RollingHorizonPlanner::plan(const Snapshot& snapshot, int steps) const {
+  check_move_list(snapshot, options_);
   const std::shared_ptr<const MoveTable> moves =
       moves_->get(snapshot.spec, JamGame::attacker_budget(snapshot));
   const JamGame game(snapshot, moves->moves);
-  Shared shared(game, *moves, snapshot.x.cols(), options_, threads_.get());
+  const auto table_bytes =
+      static_cast<std::uint64_t>(static_cast<double>(moves->moves->size()) * kBytesPerMove);
+  Shared shared(game, *moves, snapshot.x.cols(), options_, threads_.get(), table_bytes);
+  // The move list counts a node a move, so that the limit also bounds what building it takes.
+  shared.created.store(moves->moves->size(), std::memory_order_relaxed);
   // One frame per stage of the window, twice over for the continuation games, plus the leaves.
   const int max_depth = 2 * static_cast<int>(game.window_end() - game.root() + 2) + 2;
   Search search(shared, max_depth);
@@ -1395,32 +1555,78 @@ Plan RollingHorizonPlanner::plan(const Snapshot& snapshot, int steps) const {
           for (auto& h : helpers) h->flush();
           return r;
         } catch (const PlannerLimitError& e) {
-          throw PlannerLimitError(std::string(to_string(snapshot.who)) +
-                                  " decision at k=" + std::to_string(snapshot.k) + ": " + e.what() +
-                                  "; shorten the horizon, lower the energy budget (fewer "
-                                  "simultaneous actions) or raise planner.node_limit");
+          throw PlannerLimitError(refusal(snapshot, e), e.key());
         }
       });
   plan.nodes = shared.nodes.load();
+  plan.created = shared.created.load();
   plan.parallel_rounds = shared.parallel_rounds;
   return plan;
 }
 
-double tree_size_bound(const Snapshot& snapshot) {
-  const JamGame game(snapshot);
-  std::vector<AttackerMove> moves;
-  game.attacker_moves(game.window_end(), snapshot.spent[0], moves);
-  const GameSpec& g = game.spec();
-  const double budget_d =
-      g.player(Role::defender).energy.supply(game.window_end()) - snapshot.spent[1];
-  const int fit = static_cast<int>((budget_d + kEnergyTolerance) / g.cost_recover);
-  const double defender = std::pow(2.0, std::min(g.graph.edge_count(), std::max(fit, 0)));
-  const double branching = static_cast<double>(moves.size()) * defender;
-  const auto h = static_cast<double>(game.window_end() - game.root() + 1);
-  // Each own-game node may also solve the opponent's continuation game from itself.
+namespace {
+
+// C(n, k) as a double (inf past its range).
+double choose(int n, int k) {
+  if (k < 0 || k > n) return 0.0;
+  double c = 1.0;
+  for (int i = 1; i <= std::min(k, n - k); ++i) c = c * (n - i + 1) / i;
+  return c;
+}
+
+// Subsets of at most k of n things.
+double subsets_up_to(int n, int k) {
   double total = 0.0;
-  for (double depth = 1; depth <= h; ++depth) total += std::pow(branching, depth);
-  return total * (h + 1);
+  for (int j = 0; j <= std::min(k, n); ++j) total += choose(n, j);
+  return total;
+}
+
+}  // namespace
+
+double attacker_move_count(const Snapshot& snapshot) {
+  const GameSpec& g = *snapshot.spec;
+  const std::vector<int> key = attacker_move_key(g, JamGame::attacker_budget(snapshot));
+  const int units = g.mode == AttackMode::node ? g.graph.agents() : g.graph.edge_count();
+  double count = 0.0;
+  for (std::size_t s = 0; s < key.size(); ++s) {
+    const int strong = static_cast<int>(s);
+    count += choose(units, strong) * subsets_up_to(units - strong, key[s]);
+  }
+  return count;
+}
+
+// The search's own accounting (Search::create), stage by stage, after the move list's one node a
+// move. At a node: itself, at most A + 1
+// attacks, and per attack at most R + 1 pairs listed in each of its two games (the reply fixed by
+// the opponent's game is one more), or, at the last stage, 2 + R leaves valued in each of two
+// passes; so at most 3 + 4 A (R + 1). Its children are searched again only when a window
+// widens: an (attack, child) pair asks at most twice in each of the node's two phases (before
+// and after its value is wanted exactly), each search is at most two solves, and a child of the
+// opponent's game is solved once, exactly: at most 9 A (R + 1) solves below a node. A defender's
+// node may also solve the opponent's game from itself, and a plan solves again from each
+// committed step.
+double tree_size_bound(const Snapshot& snapshot) {
+  const GameSpec& g = *snapshot.spec;
+  const double moves = attacker_move_count(snapshot);
+  const Step end = snapshot.k + g.player(snapshot.who).horizon - 1;
+  const double budget_d = g.player(Role::defender).energy.supply(end) -
+                          snapshot.spent[static_cast<std::size_t>(index(Role::defender))];
+  const double fit = (budget_d + kEnergyTolerance) / g.cost_recover;
+  const int m = g.graph.edge_count();
+  const double replies = fit < 0.0 ? 1.0 : subsets_up_to(m, fit >= m ? m : static_cast<int>(fit));
+  const double per_node = 3.0 + 4.0 * moves * (replies + 1.0);
+  const double branching = 9.0 * moves * (replies + 1.0);
+  const auto h = static_cast<int>(end - snapshot.k + 1);
+  // solves[D]: a game of D stages from one node, its own; other[D]: the opponent's game.
+  std::vector<double> solves(static_cast<std::size_t>(h) + 1, 0.0);
+  std::vector<double> other(static_cast<std::size_t>(h) + 1, 0.0);
+  for (std::size_t d = 1; d <= static_cast<std::size_t>(h); ++d) {
+    other[d] = 1.0 + branching * other[d - 1];
+    solves[d] = 1.0 + other[d] + branching * solves[d - 1];
+  }
+  double total = 0.0;
+  for (std::size_t d = 1; d <= static_cast<std::size_t>(h); ++d) total += solves[d];
+  return moves + total * per_node;
 }
 
 }  // namespace jamsim

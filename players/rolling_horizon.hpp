@@ -6,15 +6,22 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "players/jam_game.hpp"
 #include "players/planner_options.hpp"
 
 namespace jamsim {
 
+// A decision refused by planner.node_limit or planner.memory_limit; key() names which.
 class PlannerLimitError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit PlannerLimitError(const std::string& what, std::string key = "planner.node_limit")
+      : std::runtime_error(what), key_(std::move(key)) {}
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string key_;
 };
 
 // The value of a game node and the moves chosen there.
@@ -56,8 +63,14 @@ class RollingHorizonStrategy final : public Strategy {
   RollingHorizonPlanner planner_;
 };
 
-// An upper bound on the nodes the planner expands for the given snapshot (its tree without any
-// merging), for refusing a hopeless scenario before it runs.
+// An upper bound on the nodes the planner creates for the given snapshot, as node_limit counts
+// them (its tree without any merging, every re-search included), or for any snapshot of the same
+// decider, step and scenario whose players have spent at least as much. Cheap: it counts the
+// attacker's moves and the defender's replies without listing them.
 double tree_size_bound(const Snapshot& snapshot);
+// Attacker moves in the decision's move list, counted without building it.
+double attacker_move_count(const Snapshot& snapshot);
+// Bytes one attacker move holds in the planner's tables, for the memory limit.
+inline constexpr double kPlannerBytesPerMove = 128.0;
 
 }  // namespace jamsim

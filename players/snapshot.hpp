@@ -36,6 +36,8 @@ struct Plan {
   bool has_value = false;
   double value = 0.0;       // the deciding player's utility over its window
   std::uint64_t nodes = 0;  // tree nodes expanded
+  // Nodes the decision created, what planner.node_limit bounds (>= nodes). Never in a trace.
+  std::uint64_t created = 0;
   // Rounds of children searched on several threads: 0 with one thread. Never in a trace (it
   // depends on the thread count); tests read it to know the parallel path ran.
   std::uint64_t parallel_rounds = 0;

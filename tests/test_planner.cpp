@@ -324,9 +324,9 @@ TEST(PlannerLimits, TheNodeLimitRefusesAnOversizedDecision) {
   const Snapshot s = make_snapshot(make_game(g), Role::attacker, 0, kX0);
   const Plan needed = RollingHorizonPlanner().plan(s, 1);
   ASSERT_GT(needed.nodes, 2u);
-  // One node short of what the decision searches.
+  // One node short of what the decision creates.
   PlannerOptions tiny;
-  tiny.node_limit = needed.nodes - 1;
+  tiny.node_limit = needed.created - 1;
   const std::string limit = "node_limit = " + std::to_string(tiny.node_limit);
   try {
     (void)RollingHorizonPlanner(tiny).plan(s, 1);
@@ -336,8 +336,8 @@ TEST(PlannerLimits, TheNodeLimitRefusesAnOversizedDecision) {
     EXPECT_NE(std::string(e.what()).find("attacker decision at k=0"), std::string::npos)
         << e.what();
   }
-  EXPECT_LE(static_cast<double>(needed.nodes), tree_size_bound(s));
-  tiny.node_limit = needed.nodes;
+  EXPECT_LE(static_cast<double>(needed.created), tree_size_bound(s));
+  tiny.node_limit = needed.created;
   EXPECT_EQ(RollingHorizonPlanner(tiny).plan(s, 1).nodes, needed.nodes);
 }
 
