@@ -13,6 +13,7 @@
 #include "players/rolling_horizon.hpp"
 #include "sim/input_error.hpp"
 #include "sim/simulation.hpp"
+#include "sim/staged_file.hpp"
 
 namespace jamsim {
 namespace {
@@ -72,15 +73,22 @@ int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err) {
   std::unique_ptr<FileLineWriter> trace;
   std::unique_ptr<FileLineWriter> series;
   const std::string trace_path = cmd.trace.empty() ? scenario.name + ".trace.jsonl" : cmd.trace;
+  // When a first decision may pass a planner limit, the files wait under temporary names until
+  // every first decision is made: one refused leaves nothing (docs/reliability.md).
+  const bool stage = first_decisions_may_be_refused(scenario, steps);
+  StagedFile staged_series(cmd.series, stage && !cmd.series.empty());
+  StagedFile staged_trace(trace_path, stage && !cmd.no_trace);
   try {
     // The series first: if either cannot be opened, no trace file is left behind half-made.
-    if (!cmd.series.empty()) series = std::make_unique<FileLineWriter>(cmd.series);
-    if (!cmd.no_trace) trace = std::make_unique<FileLineWriter>(trace_path);
+    if (!cmd.series.empty()) series = std::make_unique<FileLineWriter>(staged_series.open_path());
+    if (!cmd.no_trace) trace = std::make_unique<FileLineWriter>(staged_trace.open_path());
   } catch (const std::exception& e) {
     if (series != nullptr && cmd.series != "-") {
       series.reset();
-      std::remove(cmd.series.c_str());
+      std::remove(staged_series.open_path().c_str());
     }
+    staged_series.discard();
+    staged_trace.discard();
     err << e.what() << "\n";
     return kExitBadInput;
   }
@@ -91,11 +99,27 @@ int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err) {
   options.progress = cmd.verbosity >= 0;
   options.command = cmd.command_line;
   options.log = log;
+  bool renamed = true;
+  auto keep_files = [&] {
+    renamed = staged_series.keep() && renamed;
+    renamed = staged_trace.keep() && renamed;
+  };
+  options.on_first_decisions = keep_files;
   RunSummary summary;
   try {
     summary = run_simulation(scenario, options, trace.get(), series.get());
+    keep_files();
   } catch (const PlannerLimitError& e) {
-    err << cmd.scenario << ": planner.node_limit: " << e.what() << "\n";
+    if (staged_trace.staged() || staged_series.staged()) {
+      // Refused at a first decision: as if refused before the run, nothing is left.
+      trace.reset();
+      series.reset();
+      staged_series.discard();
+      staged_trace.discard();
+      err << cmd.scenario << ": " << e.key() << ": " << e.what() << " (nothing written)\n";
+      return kExitBadInput;
+    }
+    err << cmd.scenario << ": " << e.key() << ": " << e.what() << "\n";
     return kExitBadInput;
   } catch (const PeerError& e) {
     // A peer's bad or missing reply is bad input from outside jamsim, not an internal fault.
@@ -103,6 +127,10 @@ int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err) {
     return kExitBadInput;
   } catch (const std::exception& e) {
     err << cmd.scenario << ": internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+  if (!renamed) {
+    err << cmd.scenario << ": cannot rename the trace or series into place\n";
     return kExitInternal;
   }
   if (cmd.verbosity < 0) return kExitOk;
@@ -132,6 +160,16 @@ int validate_command(const std::string& path, std::ostream& out, std::ostream& e
     for (const Role r : {Role::attacker, Role::defender})
       out << fmt::format("  {}: {}, horizon {}\n", to_string(r), to_string(s.player(r).strategy),
                          g.player(r).horizon);
+    // Bounds only: validate never searches.
+    for (const FirstDecisionBound& b : first_decision_bounds(s, s.steps))
+      out << fmt::format(
+          "  first {} decision (k={}): at most {:.4g} nodes (node_limit {}), {:.4g} bytes "
+          "(memory_limit {}){}\n",
+          to_string(b.role), b.k, b.nodes, s.planner.node_limit, b.bytes, s.planner.memory_limit,
+          b.nodes > static_cast<double>(s.planner.node_limit) ||
+                  b.bytes > static_cast<double>(s.planner.memory_limit)
+              ? ": may be refused when it is made"
+              : "");
     out << "  link model: " << (g.link.kind() == LinkModel::Kind::sinr ? "sinr" : "binary") << "\n";
     for (const std::string& line : g.link.describe()) out << "    " << line << "\n";
     for (const std::string& w : s.warnings) err << path << ": warning: " << w << "\n";

@@ -1006,9 +1006,11 @@ class ScenarioParser {
   // ----- planner and summary
 
   void parse_planner(const Val& v) {
-    const Fields pf = r_.fields(v, {"node_limit", "threads"});
+    const Fields pf = r_.fields(v, {"node_limit", "memory_limit", "threads"});
     if (const auto x = pf.get("node_limit"))
       out_.planner.node_limit = static_cast<std::uint64_t>(r_.at_least(*x, 1));
+    if (const auto x = pf.get("memory_limit"))
+      out_.planner.memory_limit = static_cast<std::uint64_t>(r_.at_least(*x, 1));
     if (const auto x = pf.get("threads"))
       out_.planner.threads = static_cast<int>(r_.in_range(*x, 1, 64));
   }

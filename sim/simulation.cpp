@@ -2,9 +2,12 @@
 
 #include <unistd.h>
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cstdio>
 #include <optional>
+#include <utility>
 
 #include "agents/link_layer_process.hpp"
 #include "agents/swarm_process.hpp"
@@ -51,6 +54,45 @@ bool may_plan(const PlayerConfig& p) {
          (p.strategy == StrategyKind::external &&
           p.external.on_error == ExternalPeerConfig::OnError::fallback &&
           p.external.fallback == ExternalPeerConfig::Fallback::rolling_horizon);
+}
+
+// A strategy that reports its first decision: the run's files are renamed into place then.
+class FirstDecisionWatch final : public Strategy {
+ public:
+  FirstDecisionWatch(std::unique_ptr<Strategy> inner, std::function<void()> decided)
+      : inner_(std::move(inner)), decided_(std::move(decided)) {}
+  const char* name() const override { return inner_->name(); }
+  Plan decide(const Snapshot& snapshot, int steps) override {
+    Plan plan = inner_->decide(snapshot, steps);
+    if (decided_) std::exchange(decided_, nullptr)();
+    return plan;
+  }
+
+ private:
+  std::unique_ptr<Strategy> inner_;
+  std::function<void()> decided_;
+};
+
+// Wraps the strategies of the players that may plan so that `done` runs after the last of their
+// first decisions in a run of `steps` steps.
+void watch_first_decisions(const Scenario& s, Step steps, std::unique_ptr<Strategy> (&players)[2],
+                           const std::function<void()>& done) {
+  if (!done) return;
+  auto left = std::make_shared<int>(0);
+  for (const Role role : {Role::attacker, Role::defender}) {
+    const auto first = s.game->player(role).schedule.first_at_or_after(0);
+    if (may_plan(s.player(role)) && players[index(role)] != nullptr && first && *first < steps)
+      ++*left;
+  }
+  if (*left == 0) return;
+  for (const Role role : {Role::attacker, Role::defender}) {
+    const auto first = s.game->player(role).schedule.first_at_or_after(0);
+    auto& p = players[index(role)];
+    if (!may_plan(s.player(role)) || p == nullptr || !first || *first >= steps) continue;
+    p = std::make_unique<FirstDecisionWatch>(std::move(p), [left, done] {
+      if (--*left == 0) done();
+    });
+  }
 }
 
 // Shows how far a long run is, on a terminal only; it never touches the trace.
@@ -102,27 +144,62 @@ void check_runnable(const Scenario& s, Step steps) {
         throw UnsupportedError(std::string(to_string(role)) + ".endpoint: " + e.what());
       }
     }
+  }
+  for (const FirstDecisionBound& b : first_decision_bounds(s, steps)) {
+    if (!b.certain) continue;
+    // The same test as the planner's before it builds the list, on the same list.
+    const std::string at = std::string(to_string(b.role)) + " decision at k=" + std::to_string(b.k);
+    if (b.moves > static_cast<double>(s.planner.node_limit))
+      throw UnsupportedError("planner.node_limit: " + at + ": its " +
+                             fmt::format("{:.4g}", b.moves) +
+                             " attacker moves are more than planner.node_limit = " +
+                             std::to_string(s.planner.node_limit));
+    if (b.move_bytes > static_cast<double>(s.planner.memory_limit))
+      throw UnsupportedError("planner.memory_limit: " + at + ": its " +
+                             fmt::format("{:.4g}", b.moves) +
+                             " attacker moves would need more than planner.memory_limit = " +
+                             std::to_string(s.planner.memory_limit) + " bytes");
+  }
+}
+
+std::vector<FirstDecisionBound> first_decision_bounds(const Scenario& s, Step steps) {
+  std::vector<FirstDecisionBound> out;
+  const auto attacker_first = s.game->player(Role::attacker).schedule.first_at_or_after(0);
+  for (const Role role : {Role::attacker, Role::defender}) {
     if (!may_plan(s.player(role))) continue;
     const auto first = s.game->player(role).schedule.first_at_or_after(0);
     if (!first || *first >= steps) continue;
-    // The first decision with nothing spent yet: its tree bounds what the scenario asks of the
-    // planner. Only when the bound is over the limit is the decision tried, before any output.
+    // The first decision with nothing spent yet: it bounds every first decision of this player,
+    // whatever the opponent has spent before it.
     Snapshot snap;
     snap.who = role;
     snap.k = *first;
     snap.x = s.x0;
     snap.spec = s.game;
-    if (role == Role::defender) snap.attacker_now = Action{};
-    if (tree_size_bound(snap) <= static_cast<double>(s.planner.node_limit)) continue;
-    const int commit = static_cast<int>(
-        s.game->player(role).schedule.commitment_end(*first, s.game->player(role).horizon) -
-        *first + 1);
-    try {
-      (void)RollingHorizonPlanner(s.planner).plan(snap, commit);
-    } catch (const PlannerLimitError& e) {
-      throw UnsupportedError(std::string("planner.node_limit: ") + e.what());
-    }
+    FirstDecisionBound b;
+    b.role = role;
+    b.k = *first;
+    b.nodes = tree_size_bound(snap);
+    b.moves = attacker_move_count(snap);
+    b.move_bytes = b.moves * kPlannerBytesPerMove;
+    const auto agents = static_cast<double>(s.game->graph.agents());
+    b.bytes = b.move_bytes + b.nodes * (256.0 + 32.0 * agents * static_cast<double>(s.x0.cols()));
+    // The attacker has spent nothing before its first decision; before the defender's only when
+    // it makes no move before then (a script may).
+    const StrategyKind a = s.player(Role::attacker).strategy;
+    b.certain = role == Role::attacker || a == StrategyKind::none ||
+                (a != StrategyKind::scripted && (!attacker_first || *attacker_first >= *first));
+    out.push_back(b);
   }
+  return out;
+}
+
+bool first_decisions_may_be_refused(const Scenario& s, Step steps) {
+  for (const FirstDecisionBound& b : first_decision_bounds(s, steps))
+    if (b.nodes > static_cast<double>(s.planner.node_limit) ||
+        b.bytes > static_cast<double>(s.planner.memory_limit))
+      return true;
+  return false;
 }
 
 RunSummary run_simulation(const Scenario& s, const RunOptions& options, LineWriter* trace,
@@ -142,8 +219,13 @@ RunSummary run_simulation(const Scenario& s, const RunOptions& options, LineWrit
                            s.swarm_peer.reply_timeout);
   else
     swarm.emplace(s.game->graph, s.x0);
-  AttackerProcess attacker(s.game, s.x0, make_strategy(s, Role::attacker, cosim), options.timings);
-  DefenderProcess defender(s.game, s.x0, make_strategy(s, Role::defender, cosim), options.timings);
+  std::unique_ptr<Strategy> players[2] = {make_strategy(s, Role::attacker, cosim),
+                                          make_strategy(s, Role::defender, cosim)};
+  watch_first_decisions(s, steps, players, options.on_first_decisions);
+  AttackerProcess attacker(s.game, s.x0, std::move(players[index(Role::attacker)]),
+                           options.timings);
+  DefenderProcess defender(s.game, s.x0, std::move(players[index(Role::defender)]),
+                           options.timings);
   Recorder recorder(s, steps, TraceHeader{options.command}, trace, series);
   ProgressProcess progress(steps);
   attacker.set_logger(options.log);

@@ -2,9 +2,11 @@
 // progress), wires them to a kernel and runs it. Two Simulations share nothing.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <spdlog/spdlog.h>
 
@@ -27,11 +29,29 @@ struct RunOptions {
   bool progress = false;      // a progress line on stderr for long runs
   std::string command;        // recorded in the trace header
   std::shared_ptr<spdlog::logger> log;  // optional: decisions at debug level, progress at info
+  // Called once every player that may plan has made its first decision within the run (never
+  // when none plans).
+  std::function<void()> on_first_decisions;
 };
 
 // Throws UnsupportedError before anything runs when a strategy is not built yet, or when a
-// rolling-horizon player's first decision cannot fit in planner.node_limit.
+// rolling-horizon player's first decision is known not to fit in planner.node_limit or
+// planner.memory_limit (its attacker move list alone passes one). Never searches.
 void check_runnable(const Scenario& scenario, Step steps);
+
+// What the first decision of a planning player may need, by cheap and honest upper bounds.
+struct FirstDecisionBound {
+  Role role = Role::attacker;
+  Step k = 0;
+  double nodes = 0.0;       // created nodes (tree_size_bound)
+  double moves = 0.0;       // the attacker move list's length (exact)
+  double move_bytes = 0.0;  // what that list holds
+  double bytes = 0.0;       // the list and every created node's share of the scratch
+  bool certain = false;     // moves and move_bytes are those of the real decision, not a bound
+};
+std::vector<FirstDecisionBound> first_decision_bounds(const Scenario& scenario, Step steps);
+// Whether a first decision may pass a planner limit (so the run's files wait until they are made).
+bool first_decisions_may_be_refused(const Scenario& scenario, Step steps);
 
 // Runs the scenario to the end (or to the first error, which is rethrown after the recorder has
 // closed the trace with an error event and the summary so far).
