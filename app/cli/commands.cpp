@@ -14,6 +14,7 @@
 
 #include "app/errors/input_error.hpp"
 #include "app/run/simulation.hpp"
+#include "app/run/staged_file.hpp"
 #include "players/search/rolling_horizon.hpp"
 #include "players/strategies/peer_channel.hpp"
 
@@ -137,20 +138,27 @@ int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err) {
     err << problem << "\n";
     return kExitBadInput;
   }
+  // When a first decision may pass a planner limit, the files wait under temporary names until
+  // every first decision is made: one refused leaves nothing (docs/reliability.md).
+  const bool stage = first_decisions_may_be_refused(scenario, steps);
+  StagedFile staged_series(cmd.series, stage && !cmd.series.empty());
+  StagedFile staged_trace(trace_path, stage && !cmd.no_trace);
   try {
     // The series first: if either cannot be opened, no trace file is left behind half-made.
-    if (!cmd.series.empty()) series = std::make_unique<FileLineWriter>(cmd.series);
+    if (!cmd.series.empty()) series = std::make_unique<FileLineWriter>(staged_series.open_path());
     // Now that the series exists, a trace path that did not exist before can be compared too.
-    if (series != nullptr && !cmd.no_trace && same_file(trace_path, cmd.series))
+    if (series != nullptr && !cmd.no_trace && same_file(trace_path, staged_series.open_path()))
       throw std::runtime_error(
           fmt::format("--series {}: is the same file as the trace {}: give them different files",
                       cmd.series, trace_path));
-    if (!cmd.no_trace) trace = std::make_unique<FileLineWriter>(trace_path);
+    if (!cmd.no_trace) trace = std::make_unique<FileLineWriter>(staged_trace.open_path());
   } catch (const std::exception& e) {
     if (series != nullptr && cmd.series != "-") {
       series.reset();
-      std::remove(cmd.series.c_str());
+      std::remove(staged_series.open_path().c_str());
     }
+    staged_series.discard();
+    staged_trace.discard();
     err << e.what() << "\n";
     return kExitBadInput;
   }
@@ -161,12 +169,28 @@ int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err) {
   options.progress = cmd.verbosity >= 0;
   options.command = cmd.command_line;
   options.log = log;
+  bool renamed = true;
+  auto keep_files = [&] {
+    renamed = staged_series.keep() && renamed;
+    renamed = staged_trace.keep() && renamed;
+  };
+  options.on_first_decisions = keep_files;
   RunSummary summary;
   int status = kExitOk;
   try {
     summary = run_simulation(scenario, options, trace.get(), series.get());
+    keep_files();
   } catch (const PlannerLimitError& e) {
-    err << cmd.scenario << ": planner.node_limit: " << e.what() << "\n";
+    if (staged_trace.staged() || staged_series.staged()) {
+      // Refused at a first decision: as if refused before the run, nothing is left.
+      trace.reset();
+      series.reset();
+      staged_series.discard();
+      staged_trace.discard();
+      err << cmd.scenario << ": " << e.key() << ": " << e.what() << " (nothing written)\n";
+      return kExitBadInput;
+    }
+    err << cmd.scenario << ": " << e.key() << ": " << e.what() << "\n";
     status = kExitRunFailed;
   } catch (const PeerError& e) {
     // A peer's bad or missing reply is a failure from outside jamsim, not an internal fault.
@@ -178,6 +202,10 @@ int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err) {
   }
   // A run whose trace or series could not be written has failed, whatever else it did.
   if (!close_outputs(trace.get(), series.get(), err)) return kExitInternal;
+  if (!renamed) {
+    err << cmd.scenario << ": cannot rename the trace or series into place\n";
+    return kExitInternal;
+  }
   if (status != kExitOk || cmd.verbosity < 0) return status;
   print_summary(cmd, scenario.name, summary, trace_path, out);
   if (!out.flush()) {
@@ -198,6 +226,16 @@ int validate_command(const std::string& path, std::ostream& out, std::ostream& e
     for (const Role r : {Role::attacker, Role::defender})
       out << fmt::format("  {}: {}, horizon {}\n", to_string(r), to_string(s.player(r).strategy),
                          g.player(r).horizon);
+    // Bounds only: validate never searches.
+    for (const FirstDecisionBound& b : first_decision_bounds(s, s.steps))
+      out << fmt::format(
+          "  first {} decision (k={}): at most {:.4g} nodes (node_limit {}), {:.4g} bytes "
+          "(memory_limit {}){}\n",
+          to_string(b.role), b.k, b.nodes, s.planner.node_limit, b.bytes, s.planner.memory_limit,
+          b.nodes > static_cast<double>(s.planner.node_limit) ||
+                  b.bytes > static_cast<double>(s.planner.memory_limit)
+              ? ": may be refused when it is made"
+              : "");
     out << "  link model: " << (g.link.kind() == LinkModel::Kind::sinr ? "sinr" : "binary") << "\n";
     for (const std::string& line : g.link.describe()) out << "    " << line << "\n";
     for (const std::string& w : s.warnings) err << path << ": warning: " << w << "\n";

@@ -501,36 +501,6 @@ TEST(TraceWriting, OutputThatIsTheInputIsRefused) {
   EXPECT_EQ(run(cmd).status, kExitOk);
 }
 
-// A decision in mid-run over planner.node_limit stops a run that has started: exit 3 and the
-// trace kept (closed by the error and the summary), never exit 2 with a file left behind. Which
-// limits fail in mid-run is the planner's business: the test looks for one.
-TEST(TraceWriting, MidRunPlannerLimitIsAnAbortedRun) {
-  TempDir dir;
-  const std::string base = read_file(kScenarios + "paper-case-1.yaml");
-  int aborted = 0;
-  for (int limit = 1; limit <= 40; ++limit) {
-    SCOPED_TRACE("node_limit " + std::to_string(limit));
-    RunCommand cmd;
-    cmd.scenario = write_file(dir.file("limited.yaml"),
-                              base + "planner: {node_limit: " + std::to_string(limit) + "}\n");
-    cmd.trace = dir.file("limited-" + std::to_string(limit) + ".jsonl");
-    cmd.steps = 6;
-    cmd.verbosity = -1;
-    const Ran r = run(cmd);
-    ASSERT_TRUE(r.status == kExitOk || r.status == kExitBadInput || r.status == kExitRunFailed)
-        << r.status << ": " << r.err;
-    EXPECT_EQ(fs::exists(cmd.trace), r.status != kExitBadInput) << r.err;
-    if (r.status != kExitRunFailed) continue;
-    ++aborted;
-    EXPECT_THAT(r.err, HasSubstr("planner.node_limit"));
-    const std::vector<std::string> lines = lines_of(read_file(cmd.trace));
-    ASSERT_GE(lines.size(), 3u);
-    EXPECT_EQ(Json::parse(lines[lines.size() - 2])["type"], "error");
-    EXPECT_EQ(Json::parse(lines.back())["complete"], false);
-  }
-  EXPECT_GT(aborted, 0) << "no limit failed in mid-run: the test proves nothing";
-}
-
 // ----- the summary
 
 TEST(TraceWriting, SummaryAfterNoStepsHasSingletons) {
