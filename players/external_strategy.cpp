@@ -154,9 +154,9 @@ class ReplyReader {
   std::string peer_;
 };
 
-}  // namespace
-
-std::string printable(const std::string& text, std::size_t max) {
+// Printable ASCII kept, any other byte as \xNN, a backslash as \\ when `escape_backslash`; at
+// most `max` bytes, then "...".
+std::string ascii_only(const std::string& text, std::size_t max, bool escape_backslash) {
   std::string out;
   for (const char ch : text) {
     if (out.size() >= max) {
@@ -164,7 +164,9 @@ std::string printable(const std::string& text, std::size_t max) {
       break;
     }
     const auto c = static_cast<unsigned char>(ch);
-    if (c >= 0x20 && c < 0x7f) {
+    if (ch == '\\' && escape_backslash) {
+      out += "\\\\";
+    } else if (c >= 0x20 && c < 0x7f) {
       out += ch;
     } else {
       char buf[8];
@@ -173,6 +175,16 @@ std::string printable(const std::string& text, std::size_t max) {
     }
   }
   return out;
+}
+
+}  // namespace
+
+std::string printable(const std::string& text, std::size_t max) {
+  return ascii_only(text, max, true);
+}
+
+std::string clip_message(const std::string& text, std::size_t max) {
+  return ascii_only(text, max, false);
 }
 
 std::string decide_message(const Snapshot& s, int steps) {
@@ -385,7 +397,8 @@ Plan ExternalStrategy::fall_back(const Snapshot& snapshot, int steps, const std:
   ev.peer = channel_.role();
   ev.event = "fallback";
   ev.fallback = rh ? "rolling-horizon" : "none";
-  ev.reason = printable(reason, 500);
+  // The reason quotes the peer already (printable); only clip it, so its escapes stay single.
+  ev.reason = clip_message(reason, 500);
   if (notice_) notice_(std::move(ev));
   if (rh) return RollingHorizonPlanner(options_.planner).plan(snapshot, steps);
   Plan plan;

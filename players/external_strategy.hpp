@@ -55,7 +55,11 @@ std::optional<Plan> parse_plan_reply(const std::string& line, const Snapshot& sn
                                      const std::string& peer);
 
 // A peer's text made safe for a message and a trace line: at most `max` bytes, printable ASCII,
-// anything else as \xNN (a peer may send any bytes; the trace must stay valid UTF-8).
+// a backslash as \\ and any other byte as \xNN (a peer may send any bytes; the trace must stay
+// valid UTF-8). Reversible: each output is the quoting of one input only.
 std::string printable(const std::string& text, std::size_t max = 200);
+// A message that already quotes peer text (through printable) clipped to `max` bytes: printable
+// ASCII and backslashes kept as they are, so quoted text is not quoted twice.
+std::string clip_message(const std::string& text, std::size_t max);
 
 }  // namespace jamsim
