@@ -9,15 +9,18 @@ start first), says hello, and then answers every `decide` with a `plan` (docs/pr
 policy is a greedy one: at each committed step it jams, normally, the edges across which the agents
 disagree most, as many as its energy allows (at most --max-edges). In node mode it attacks the
 nodes with the largest total disagreement to their neighbours. Replace `choose` with your own.
+A scenario that gives this peer a `token` (docs/protocol.md, "Tokens") needs it in the hello:
+pass it with --token or in the JAMSIM_TOKEN environment variable (which keeps it out of `ps`).
 """
 
 import argparse
 import json
+import os
 import socket
 import sys
 import time
 
-PROTOCOL = 1
+PROTOCOL = 2
 TOLERANCE = 1e-9  # jamsim's energy tolerance (MODEL.md section 3)
 
 
@@ -103,10 +106,15 @@ def main():
     ap.add_argument("endpoint", nargs="?", default="unix:/tmp/jamsim-attacker.sock")
     ap.add_argument("--max-edges", type=int, default=1, help="edges (nodes) jammed per step at most")
     ap.add_argument("--patience", type=float, default=30, help="seconds to keep trying to connect")
+    ap.add_argument("--token", default=os.environ.get("JAMSIM_TOKEN"),
+                    help="the scenario's token for this peer (default: $JAMSIM_TOKEN; none if unset)")
     args = ap.parse_args()
 
     stream = Stream(connect(args.endpoint, args.patience))
-    stream.send({"type": "hello", "protocol": PROTOCOL, "role": "attacker", "name": "greedy-python"})
+    hello = {"type": "hello", "protocol": PROTOCOL, "role": "attacker", "name": "greedy-python"}
+    if args.token:
+        hello["token"] = args.token
+    stream.send(hello)
     welcome = stream.read()
     if welcome is None or welcome["type"] != "welcome":
         print("jamsim refused the hello:", welcome, file=sys.stderr)

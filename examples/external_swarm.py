@@ -9,15 +9,18 @@ process owns the agents. At each `step` it gets the active edges E_k and answers
 next states X[k+1] (docs/protocol.md). Here the update is MODEL.md's consensus,
 x_i += sum over active edges (i,j) of a_e (x_j - x_i), so the run matches jamsim's own swarm; a drone
 simulator would instead feed the links to its flight controllers and report their positions.
+A scenario that gives this peer a `token` (docs/protocol.md, "Tokens") needs it in the hello:
+pass it with --token or in the JAMSIM_TOKEN environment variable (which keeps it out of `ps`).
 """
 
 import argparse
 import json
+import os
 import socket
 import sys
 import time
 
-PROTOCOL = 1
+PROTOCOL = 2
 
 
 def connect(endpoint, patience):
@@ -89,10 +92,15 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("endpoint", nargs="?", default="unix:/tmp/jamsim-swarm.sock")
     ap.add_argument("--patience", type=float, default=30, help="seconds to keep trying to connect")
+    ap.add_argument("--token", default=os.environ.get("JAMSIM_TOKEN"),
+                    help="the scenario's token for this peer (default: $JAMSIM_TOKEN; none if unset)")
     args = ap.parse_args()
 
     stream = Stream(connect(args.endpoint, args.patience))
-    stream.send({"type": "hello", "protocol": PROTOCOL, "role": "swarm", "name": "consensus-python"})
+    hello = {"type": "hello", "protocol": PROTOCOL, "role": "swarm", "name": "consensus-python"}
+    if args.token:
+        hello["token"] = args.token
+    stream.send(hello)
     welcome = stream.read()
     if welcome is None or welcome["type"] != "welcome":
         print("jamsim refused the hello:", welcome, file=sys.stderr)

@@ -10,8 +10,10 @@
 
 namespace jamsim {
 
-// The version of docs/protocol.md that this jamsim speaks; a peer's hello must name it.
-inline constexpr int kProtocolVersion = 1;
+// The version of docs/protocol.md that this jamsim speaks; a peer's hello must name it or an
+// older one still served (version 1: no token).
+inline constexpr int kProtocolVersion = 2;
+inline constexpr int kOldestProtocolVersion = 1;
 
 // A peer broke the protocol, went silent past its deadline, or went away. The message names the
 // peer ("attacker peer: ...") and, for a bad message, the field.

@@ -9,6 +9,7 @@ add_library(jamsim_sim
   recorder.cpp
   simulation.cpp
   peer_link.cpp
+  peer_token.cpp
   cosim_session.cpp
   external_swarm.cpp
   trace_reader.cpp

@@ -22,6 +22,32 @@ Json state_json(const State& x) {
   return out;
 }
 
+// The link model as the planner uses it: for each edge and jamming level, whether the edge is
+// up without and with a boost (MODEL.md section 2), and for sinr the model's own parameters.
+void add_link_model(Json& j, const LinkModel& link) {
+  Json table = Json::array();
+  for (int e = 0; e < link.edges(); ++e) {
+    Json row = Json::object();
+    for (const JamLevel level : {JamLevel::none, JamLevel::normal, JamLevel::strong})
+      row[to_string(level)] = {link.is_up(e, level, false), link.is_up(e, level, true)};
+    table.push_back(row);
+  }
+  j["link_table"] = table;
+  if (link.kind() != LinkModel::Kind::sinr) return;
+  const SinrParams& p = link.sinr_params();
+  auto per_edge = [&](const std::vector<double>& v) {
+    return v.empty() ? std::vector<double>(static_cast<std::size_t>(link.edges()), 1.0) : v;
+  };
+  j["sinr"] = {{"noise", p.noise},
+               {"tx_power", p.tx_power},
+               {"boost_power", p.boost_power},
+               {"jam_normal", p.jam_normal},
+               {"jam_strong", p.jam_strong},
+               {"threshold", p.threshold},
+               {"gains", per_edge(p.gains)},
+               {"jam_gains", per_edge(p.jam_gains)}};
+}
+
 // What every peer learns once, when the run starts: the scenario's fixed parts.
 std::string welcome_line(const Scenario& s, Step steps, const std::string& role,
                          const ExternalPeerConfig& peer) {
@@ -42,6 +68,7 @@ std::string welcome_line(const Scenario& s, Step steps, const std::string& role,
   j["x0"] = state_json(s.x0);
   j["mode"] = g.mode == AttackMode::node ? "node" : "edge";
   j["link"] = g.link.kind() == LinkModel::Kind::sinr ? "sinr" : "binary";
+  add_link_model(j, g.link);
   j["reply_timeout"] = peer.reply_timeout;
   return j.dump();
 }
@@ -62,7 +89,7 @@ CosimSession::CosimSession(const Scenario& s, Step steps) {
     p.abort = abort;
     p.fallback = to_string(cfg.fallback);
     p.channel = &hub_.expect(role, cfg.endpoint, cfg.join_timeout, cfg.reply_timeout, abort,
-                             welcome_line(s, steps, role, cfg));
+                             welcome_line(s, steps, role, cfg), cfg.token);
     peers_.push_back(p);
   };
   for (const Role r : {Role::attacker, Role::defender}) {

@@ -3,13 +3,17 @@
 #include <netinet/in.h>
 #include <netinet/tcp.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <utility>  // before Asio: Boost 1.74's awaitable.hpp uses std::exchange unincluded
 
 #include <boost/asio.hpp>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -17,6 +21,7 @@
 #include <thread>
 
 #include "players/external_strategy.hpp"
+#include "sim/peer_token.hpp"
 
 namespace jamsim {
 namespace {
@@ -199,6 +204,23 @@ class Link final : public PeerChannel {
   std::string reason_ = "it never joined";
 };
 
+// A socket in a directory anyone may write to could be replaced by another user's, who would
+// then read the peers' tokens: refused, unless the sticky bit keeps others from removing or
+// renaming our files there (as in /tmp) and the directory is root's or ours.
+void check_socket_directory(const std::string& path) {
+  std::string dir = std::filesystem::path(path).parent_path().string();
+  if (dir.empty()) dir = ".";
+  struct stat st {};
+  if (::stat(dir.c_str(), &st) != 0)
+    throw std::runtime_error("cannot inspect the directory " + dir + ": " + std::strerror(errno));
+  if ((st.st_mode & S_IWOTH) == 0) return;
+  const bool sticky = (st.st_mode & S_ISVTX) != 0;
+  if (sticky && (st.st_uid == 0 || st.st_uid == ::geteuid())) return;
+  throw std::runtime_error("the directory " + dir + " is writable by anyone" +
+                           (sticky ? " and owned by another user" : " without the sticky bit") +
+                           ": another user could replace the socket; use a private directory");
+}
+
 }  // namespace
 
 PeerEndpoint PeerEndpoint::parse(const std::string& text) {
@@ -243,6 +265,7 @@ struct PeerHub::Impl {
     double reply_timeout = 0;
     bool abort = true;
     std::string welcome;
+    std::string token;  // empty: none needed
     std::unique_ptr<Link> link;
     Clock::time_point deadline{};
     bool resolved = false;
@@ -312,10 +335,15 @@ struct PeerHub::Impl {
           fs::remove(ep.path, fec);
         else if (fs::exists(st))
           throw std::runtime_error(ep.path + " exists and is not a socket");
+        check_socket_directory(ep.path);
         const Proto::endpoint where{asio::local::stream_protocol::endpoint(ep.path)};
         acc.open(where.protocol());
         acc.bind(where);
         l.created_path = ep.path;
+        // Before listen(), so no one connects while the socket is still open to others.
+        if (::chmod(ep.path.c_str(), S_IRUSR | S_IWUSR) != 0)
+          throw std::runtime_error("cannot make " + ep.path +
+                                   " private (mode 0600): " + std::strerror(errno));
       }
       acc.listen();
       l.acceptor.emplace(std::move(acc));
@@ -386,52 +414,89 @@ struct PeerHub::Impl {
       refused.push_back(why + " (at " + listeners[p.listener].endpoint + ")");
   }
 
-  void hello(Pending& p, const std::string& line) {
+  // The expected peer a hello's role names at its endpoint; turns the connection away and
+  // returns null when it names no peer waiting there. A peer that has joined or failed is not
+  // blamed (the connection cannot be it); otherwise the endpoint's only waiting peer is.
+  Expected* claimed(Pending& p, const std::string& said) {
     const std::string& where = listeners[p.listener].endpoint;
+    Expected* named = nullptr;
+    const Expected* done = nullptr;
+    for (Expected& e : expected)
+      if (e.endpoint == where && e.role == said) {
+        if (e.resolved)
+          done = &e;
+        else
+          named = &e;
+      }
+    if (named != nullptr) return named;
+    if (done != nullptr) {
+      refuse(p, nullptr,
+             "hello.role: the " + printable(said, 20) + " peer has already " +
+                 (done->result.joined ? "joined" : "failed to join"));
+      return nullptr;
+    }
+    std::string roles;
+    for (const Expected& e : expected)
+      if (e.endpoint == where && !e.resolved) roles += (roles.empty() ? "" : " or ") + e.role;
+    // At an endpoint that serves one waiting peer, a wrong role can only be that peer's mistake.
+    refuse(p, only_role_at(p.listener),
+           "hello.role: expected " + (roles.empty() ? std::string("no one") : roles) + " at " +
+               where + ", got \"" + printable(said, 40) + "\"");
+    return nullptr;
+  }
+
+  // Why a well-formed hello from `who` cannot be admitted (empty: it can), and its version.
+  std::string hello_problem(const Json& j, const Expected& who, int& version) const {
+    const auto protocol = j.find("protocol");
+    if (protocol == j.end())
+      return "hello.protocol: required key is missing (jamsim speaks protocol " +
+             std::to_string(kProtocolVersion) + ")";
+    if (!protocol->is_number_integer() || protocol->get<std::int64_t>() < kOldestProtocolVersion ||
+        protocol->get<std::int64_t>() > kProtocolVersion)
+      return "hello.protocol: jamsim speaks protocols " + std::to_string(kOldestProtocolVersion) +
+             " to " + std::to_string(kProtocolVersion) + ", the peer asked for " +
+             printable(protocol->dump(), 40);
+    version = protocol->get<int>();
+    const auto token = j.find("token");
+    if (token != j.end() && version < 2)
+      return "hello.token: unknown key in protocol 1 (a token needs protocol 2)";
+    if (token != j.end() && !token->is_string()) return "hello.token: expected a string";
+    if (who.token.empty())
+      return token == j.end() ? ""
+                              : "hello.token: this peer has no token in the scenario (a peer "
+                                "sending one would believe itself protected when it is not)";
+    if (token == j.end())
+      return "hello.token: required: this endpoint admits the " + who.role +
+             " peer with a token only" +
+             (version < 2 ? " (the peer speaks protocol 1, which has none)" : "");
+    // Never quoted: a near miss of a secret is a secret too.
+    if (!same_token(who.token, token->get_ref<const std::string&>()))
+      return "hello.token: wrong token";
+    return "";
+  }
+
+  void hello(Pending& p, const std::string& line) {
     Json j;
     try {
       j = Json::parse(line);
-    } catch (const Json::exception& err) {
+    } catch (const Json::parse_error& err) {
+      // Neither the line nor the parser's message (which quotes what it last read) is shown: a
+      // hello may hold a token.
       refuse(p, only_role_at(p.listener),
-             "hello: malformed JSON (" + printable(err.what(), 120) + ") in the line \"" +
-                 printable(line, 80) + "\"");
+             "hello: malformed JSON at byte " + std::to_string(err.byte) +
+                 " (the line is not quoted: it may hold a token)");
       return;
     }
     if (!j.is_object()) {
       refuse(p, only_role_at(p.listener), "hello: expected a JSON object");
       return;
     }
-    // Who it says it is first, so that any later fault is blamed on the right peer. A hello in
-    // the name of a peer that is not waiting here blames no one: the real peer may still come.
+    // Who it says it is first, so that any later fault is blamed on the right peer.
     Expected* who = only_role_at(p.listener);
     const auto role = j.find("role");
     if (role != j.end() && role->is_string()) {
-      const std::string said = role->get<std::string>();
-      Expected* named = nullptr;
-      const Expected* done = nullptr;
-      for (Expected& e : expected)
-        if (e.endpoint == where && e.role == said) {
-          if (e.resolved)
-            done = &e;
-          else
-            named = &e;
-        }
-      if (done != nullptr) {
-        refuse(p, nullptr,
-               "hello.role: the " + printable(said, 20) + " peer has already " +
-                   (done->result.joined ? "joined" : "failed to join"));
-        return;
-      }
-      if (named == nullptr) {
-        std::string roles;
-        for (const Expected& e : expected)
-          if (e.endpoint == where && !e.resolved) roles += (roles.empty() ? "" : " or ") + e.role;
-        refuse(p, nullptr,
-               "hello.role: expected " + (roles.empty() ? std::string("no one") : roles) + " at " +
-                   where + ", got \"" + printable(said, 40) + "\"");
-        return;
-      }
-      who = named;
+      who = claimed(p, role->get<std::string>());
+      if (who == nullptr) return;
     }
     const auto type = j.find("type");
     if (type != j.end() && *type == "error") {
@@ -448,27 +513,19 @@ struct PeerHub::Impl {
     }
     for (const auto& item : j.items())
       if (item.key() != "type" && item.key() != "protocol" && item.key() != "role" &&
-          item.key() != "name") {
+          item.key() != "name" && item.key() != "token") {
         refuse(p, who,
                "hello." + printable(item.key(), 40) +
-                   ": unknown key (expected one of: type, protocol, role, name)");
+                   ": unknown key (expected one of: type, protocol, role, name, token)");
         return;
       }
-    const auto protocol = j.find("protocol");
-    if (protocol == j.end()) {
-      refuse(p, who,
-             "hello.protocol: required key is missing (jamsim speaks protocol " +
-                 std::to_string(kProtocolVersion) + ")");
-      return;
-    }
-    if (!protocol->is_number_integer() || protocol->get<std::int64_t>() != kProtocolVersion) {
-      refuse(p, who,
-             "hello.protocol: jamsim speaks protocol " + std::to_string(kProtocolVersion) +
-                 ", the peer asked for " + printable(protocol->dump(), 40));
-      return;
-    }
-    if (role == j.end() || !role->is_string()) {
+    if (role == j.end() || !role->is_string() || who == nullptr) {
       refuse(p, who, "hello.role: required: attacker, defender or swarm");
+      return;
+    }
+    int version = kProtocolVersion;
+    if (const std::string why = hello_problem(j, *who, version); !why.empty()) {
+      refuse(p, who, why);
       return;
     }
     std::string name;
@@ -483,7 +540,16 @@ struct PeerHub::Impl {
     who->resolved = true;
     who->result.joined = true;
     who->result.name = name;
+    who->result.protocol = version;
     who->link->adopt(std::move(p.socket), std::move(p.buf));
+  }
+
+  // The welcome in the protocol version the peer's hello named.
+  static std::string welcome_for(const Expected& e) {
+    if (e.result.protocol == kProtocolVersion) return e.welcome;
+    Json w = Json::parse(e.welcome);
+    w["protocol"] = e.result.protocol;
+    return w.dump();
   }
 
   void join() {
@@ -535,7 +601,7 @@ struct PeerHub::Impl {
     for (Expected& e : expected) {
       if (!e.result.joined) continue;
       try {
-        e.link->send_line(e.welcome, deadline_after(e.reply_timeout));
+        e.link->send_line(welcome_for(e), deadline_after(e.reply_timeout));
       } catch (const PeerError& err) {
         e.result.joined = false;
         e.result.reason = err.what();
@@ -556,7 +622,7 @@ PeerHub::~PeerHub() {
 
 PeerChannel& PeerHub::expect(const std::string& role, const std::string& endpoint,
                              double join_timeout, double reply_timeout, bool abort_on_failure,
-                             std::string welcome) {
+                             std::string welcome, std::string token) {
   Impl::Expected e;
   e.role = role;
   e.endpoint = endpoint;
@@ -564,6 +630,7 @@ PeerChannel& PeerHub::expect(const std::string& role, const std::string& endpoin
   e.reply_timeout = reply_timeout;
   e.abort = abort_on_failure;
   e.welcome = std::move(welcome);
+  e.token = std::move(token);
   e.link = std::make_unique<Link>(impl_->io, role);
   PeerChannel& channel = *e.link;
   impl_->expected.push_back(std::move(e));

@@ -31,8 +31,9 @@ struct PeerEndpoint {
 // The outcome of one expected peer's join.
 struct PeerJoin {
   bool joined = false;
-  std::string name;    // from its hello (may be empty)
-  std::string reason;  // why it did not join: names the peer and what went wrong
+  std::string name;                 // from its hello (may be empty)
+  std::string reason;               // why it did not join: names the peer and what went wrong
+  int protocol = kProtocolVersion;  // the version its hello named
 };
 
 class PeerHub {
@@ -46,8 +47,11 @@ class PeerHub {
   // admits the peer, and lives as long as the hub. `abort_on_failure`: when this peer cannot
   // join, join() stops at once instead of waiting for the others. `welcome` is the line the peer
   // gets once everyone has joined, written within `reply_timeout`.
+  // A non-empty `token` must be in the peer's hello (protocol 2); with an empty one, a hello
+  // must carry none.
   PeerChannel& expect(const std::string& role, const std::string& endpoint, double join_timeout,
-                      double reply_timeout, bool abort_on_failure, std::string welcome);
+                      double reply_timeout, bool abort_on_failure, std::string welcome,
+                      std::string token = "");
 
   // Listens on every endpoint and admits peers until each expected peer has joined or failed (a
   // bad hello, or no hello within its join_timeout). Then each joined peer gets its welcome,

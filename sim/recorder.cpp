@@ -231,6 +231,11 @@ void Recorder::handle(const Event& event, Kernel& kernel) {
           if (p.event == "joined") {
             j["name"] = p.name;
             j["endpoint"] = p.endpoint;
+            // That the peer proved a token, never the token (docs/protocol.md).
+            const ExternalPeerConfig& cfg = p.peer == "swarm"      ? scenario_.swarm_peer
+                                            : p.peer == "attacker" ? scenario_.attacker.external
+                                                                   : scenario_.defender.external;
+            if (!cfg.token.empty()) j["token"] = true;
           } else {
             j["fallback"] = p.fallback;
             j["reason"] = p.reason;

@@ -26,6 +26,9 @@ struct ExternalPeerConfig {
   OnError on_error = OnError::abort;
   enum class Fallback { none, rolling_horizon };
   Fallback fallback = Fallback::none;
+  // The secret the peer's hello must carry (empty: none). Read at load time from the scenario,
+  // a file or an environment variable; never written to a trace.
+  std::string token;
 };
 
 const char* to_string(ExternalPeerConfig::Fallback fallback);

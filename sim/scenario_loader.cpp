@@ -11,6 +11,7 @@
 #include <climits>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -26,6 +27,8 @@
 #include <vector>
 
 #include "sim/input_error.hpp"
+#include "sim/peer_link.hpp"
+#include "sim/peer_token.hpp"
 #include "sim/scenario.hpp"
 
 namespace jamsim {
@@ -472,7 +475,7 @@ class ScenarioParser {
   void parse_network(const Val& v) {
     const Fields net =
         r_.fields(v, {"agents", "edges", "weights", "x0", "link", "dynamics", "endpoint",
-                      "join_timeout", "reply_timeout", "on_error", "fallback"});
+                      "join_timeout", "reply_timeout", "on_error", "fallback", "token"});
     parse_agents(net.require("agents"));
     const Val edges_val = net.require("edges");
     parse_edges(edges_val);
@@ -504,7 +507,8 @@ class ScenarioParser {
       if (r_.word(*dyn, {"consensus", "external"}) == "external")
         out_.dynamics = Scenario::Dynamics::external;
     const bool external = out_.dynamics == Scenario::Dynamics::external;
-    for (const char* key : {"endpoint", "join_timeout", "reply_timeout", "on_error", "fallback"}) {
+    for (const char* key :
+         {"endpoint", "join_timeout", "reply_timeout", "on_error", "fallback", "token"}) {
       const auto x = net.get(key);
       if (x && !external)
         r_.fail(x->key_mark, x->path,
@@ -528,6 +532,12 @@ class ScenarioParser {
     peer.endpoint = r_.text(endpoint);
     if (const auto t = f.get("join_timeout")) peer.join_timeout = r_.positive(*t);
     if (const auto t = f.get("reply_timeout")) peer.reply_timeout = r_.positive(*t);
+    if (const auto t = f.get("token")) peer.token = parse_token(*t);
+    const PeerEndpoint ep = PeerEndpoint::parse(peer.endpoint);
+    if (ep.kind == PeerEndpoint::Kind::tcp && !is_loopback_host(ep.host) && peer.token.empty())
+      r_.fail(endpoint, "a TCP endpoint on an address that is not loopback (" + clip(ep.host) +
+                            ") needs a token, or anyone who can reach the port could steer the "
+                            "run: add token: {env: NAME} or token: {file: PATH}");
     const auto on_error = f.get("on_error");
     if (on_error) r_.word(*on_error, {"abort"});
     if (!may_fall_back) return peer;
@@ -543,6 +553,38 @@ class ScenarioParser {
         peer.on_error = ExternalPeerConfig::OnError::fallback;
     }
     return peer;
+  }
+
+  // A peer's token: a literal string, {env: NAME} or {file: PATH} (relative to the scenario's
+  // directory). No message quotes it.
+  std::string parse_token(const Val& v) const {
+    std::string token;
+    if (v.node.IsMap()) {
+      const Fields tf = r_.fields(v, {"env", "file"});
+      const auto env = tf.get("env");
+      const auto file = tf.get("file");
+      if (env.has_value() == file.has_value())
+        r_.fail(v, "expected exactly one of env (a variable's name) and file (a path)");
+      if (env) {
+        const std::string name = r_.text(*env);
+        const char* value = name.empty() ? nullptr : std::getenv(name.c_str());
+        if (value == nullptr)
+          r_.fail(*env, "the environment variable " + clip(name) + " is not set");
+        token = value;
+      } else {
+        std::filesystem::path where = r_.text(*file);
+        if (where.is_relative()) where = std::filesystem::path(out_.path).parent_path() / where;
+        try {
+          token = read_token_file(where.string());
+        } catch (const std::runtime_error& e) {
+          r_.fail(*file, e.what());
+        }
+      }
+    } else {
+      token = r_.text(v);
+    }
+    if (const std::string why = token_problem(token); !why.empty()) r_.fail(v, why);
+    return token;
   }
 
   void parse_agents(const Val& v) {
@@ -727,13 +769,13 @@ class ScenarioParser {
   PlayerConfig parse_player(Role role, const Val& v) {
     const bool attacker = role == Role::attacker;
     const std::string who = to_string(role);
-    const Fields pf = attacker
-                          ? r_.fields(v, {"mode", "strategy", "energy", "cost", "horizon", "period",
-                                          "offset", "schedule", "script", "endpoint",
-                                          "join_timeout", "reply_timeout", "on_error", "fallback"})
-                          : r_.fields(v, {"strategy", "energy", "cost", "horizon", "period",
-                                          "offset", "schedule", "script", "endpoint",
-                                          "join_timeout", "reply_timeout", "on_error", "fallback"});
+    const Fields pf =
+        attacker ? r_.fields(v, {"mode", "strategy", "energy", "cost", "horizon", "period",
+                                 "offset", "schedule", "script", "endpoint", "join_timeout",
+                                 "reply_timeout", "on_error", "fallback", "token"})
+                 : r_.fields(v, {"strategy", "energy", "cost", "horizon", "period", "offset",
+                                 "schedule", "script", "endpoint", "join_timeout", "reply_timeout",
+                                 "on_error", "fallback", "token"});
     PlayerConfig config;
     PlayerSpec ps;
 
@@ -789,7 +831,8 @@ class ScenarioParser {
 
     // External peer keys: only strategy external takes them.
     bool fallback_rh = false;
-    for (const char* key : {"endpoint", "join_timeout", "reply_timeout", "on_error", "fallback"}) {
+    for (const char* key :
+         {"endpoint", "join_timeout", "reply_timeout", "on_error", "fallback", "token"}) {
       const auto x = pf.get(key);
       if (x && config.strategy != StrategyKind::external)
         r_.fail(

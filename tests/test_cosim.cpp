@@ -9,6 +9,7 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -23,8 +24,10 @@
 
 #include "players/external_strategy.hpp"
 #include "sim/external_swarm.hpp"
+#include "sim/input_error.hpp"
 #include "sim/line_writer.hpp"
 #include "sim/peer_link.hpp"
+#include "sim/peer_token.hpp"
 #include "sim/scenario.hpp"
 #include "sim/simulation.hpp"
 
@@ -359,10 +362,10 @@ void expect_aborted(const Outcome& run, const std::string& message_part) {
 TEST_F(Cosim, WrongProtocolVersionAbortsAtTheJoin) {
   TempDir dir;
   const std::string ep = dir.unix_endpoint("a.sock");
-  PeerProcess peer = test_peer(ep, "attacker", "script", {"--protocol", "2"});
+  PeerProcess peer = test_peer(ep, "attacker", "script", {"--protocol", "3"});
   const Outcome run = run_text(kTop + network() + external("attacker", ep) + kScriptedDefender);
-  expect_aborted(run,
-                 "attacker peer: hello.protocol: jamsim speaks protocol 1, the peer asked for 2");
+  expect_aborted(
+      run, "attacker peer: hello.protocol: jamsim speaks protocols 1 to 2, the peer asked for 3");
   EXPECT_EQ(run.events.size(), 3u) << "header, error, summary";
   EXPECT_EQ(run.summary()["steps"], 0);
   EXPECT_EQ(peer.wait(5), 3) << "the peer got an error line";
@@ -604,6 +607,209 @@ TEST_F(Cosim, PeerThatNeverJoinsFallsBackFromTheStart) {
   EXPECT_THAT(peers[0]["reason"].get<std::string>(), HasSubstr("did not join within 0.3 s"));
 }
 
+// ----- what the welcome tells, who may join (issue 16: findings 15 and 17, tokens)
+
+Json read_json_file(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) return Json{};
+  return Json::parse(in, nullptr, false);
+}
+
+// Edge 0: normal jamming takes it down and a boost restores it, strong jamming is beyond any boost.
+// Edge 1: normal jamming leaves it up, strong takes it down and a boost restores it.
+const std::string kSinrLink = R"(  link:
+    model: sinr
+    boost_power: 4
+    jam_normal: 2
+    jam_strong: 10
+    threshold: 0.5
+    gains: [1, 2]
+    jam_gains: [1, 0.5]
+)";
+
+TEST_F(Cosim, WelcomeCarriesTheLinkModelOfEveryEdge) {
+  TempDir dir;
+  const std::string ep = dir.unix_endpoint("a.sock");
+  const fs::path welcome = dir.path() / "welcome.json";
+  PeerProcess peer = test_peer(ep, "attacker", "script", {"--welcome", welcome.string()});
+  const std::string yaml =
+      kTop + network(kSinrLink) + external("attacker", ep) + "defender: {strategy: none}\n";
+  const Outcome run = run_text(yaml);
+  ASSERT_EQ(run.error, "");
+  EXPECT_EQ(peer.wait(5), 0);
+  const Json got = read_json_file(welcome);
+  ASSERT_TRUE(got.is_object()) << "the peer wrote the welcome it got";
+  const Json& w = got["welcome"];
+  EXPECT_EQ(w["link"], "sinr");
+  const Scenario scenario = parse_scenario(yaml, "cosim.yaml");
+  const LinkModel& link = scenario.game->link;
+  ASSERT_EQ(w["link_table"].size(), 2u);
+  for (int e = 0; e < 2; ++e)
+    for (const JamLevel level : {JamLevel::none, JamLevel::normal, JamLevel::strong})
+      for (const bool boosted : {false, true})
+        EXPECT_EQ(w["link_table"][static_cast<std::size_t>(e)][to_string(level)][boosted ? 1 : 0]
+                      .get<bool>(),
+                  link.is_up(e, level, boosted))
+            << "edge " << e << ", " << to_string(level) << (boosted ? ", boosted" : "");
+  EXPECT_EQ(w["link_table"][0]["normal"], Json::parse("[false, true]"));
+  EXPECT_EQ(w["link_table"][1]["normal"], Json::parse("[true, true]"));
+  EXPECT_EQ(w["link_table"][1]["strong"], Json::parse("[false, true]"));
+  EXPECT_EQ(w["sinr"]["gains"], Json::parse("[1, 2]"));
+  EXPECT_EQ(w["sinr"]["threshold"], 0.5);
+  // The peer derived the same table from the parameters alone: they are all it needs.
+  EXPECT_EQ(got["derived"], w["link_table"]);
+}
+
+TEST_F(Cosim, WrongRoleAtAOnePeerEndpointFailsAtOnce) {
+  TempDir dir;
+  const std::string ep = dir.unix_endpoint("a.sock");
+  PeerProcess peer = test_peer(ep, "defender", "script");
+  // A join_timeout far beyond the bound below: waiting it out would fail the test.
+  const Outcome run =
+      run_text(kTop + network() + external("attacker", ep, "", 2, 60) + kScriptedDefender);
+  expect_aborted(run,
+                 "attacker peer: hello.role: expected attacker at " + ep + ", got \"defender\"");
+  EXPECT_LT(run.seconds, 30.0);
+  EXPECT_EQ(peer.wait(5), 3) << "the peer got an error line";
+}
+
+std::string with_token(const std::string& role_yaml, const std::string& token_yaml) {
+  std::string out = role_yaml;
+  const std::string at = "  join_timeout:";
+  out.insert(out.find(at), "  token: " + token_yaml + "\n");
+  return out;
+}
+
+const std::string kToken = "s3cret-0123456789abcdef";
+
+TEST_F(Cosim, WrongTokenIsAFailedJoin) {
+  TempDir dir;
+  const std::string ep = dir.unix_endpoint("a.sock");
+  {
+    PeerProcess peer = test_peer(ep, "attacker", "script", {"--token", kToken, "--bad-token"});
+    const Outcome run =
+        run_text(kTop + network() + with_token(external("attacker", ep, "", 2, 60), kToken) +
+                 kScriptedDefender);
+    expect_aborted(run, "attacker peer: hello.token: wrong token");
+    EXPECT_LT(run.seconds, 30.0) << "a wrong token fails the join at once";
+    EXPECT_EQ(peer.wait(5), 3);
+  }
+  {
+    // Under a fallback policy the run goes on without the peer.
+    PeerProcess peer = test_peer(ep, "attacker", "script");
+    const Outcome run =
+        run_text("name: cosim\nsteps: 4\n" + network() +
+                 with_token(external("attacker", ep, "  fallback: none\n", 1, 60), kToken) +
+                 "defender: {strategy: none}\n");
+    ASSERT_EQ(run.error, "");
+    const auto peers = run.of("peer");
+    ASSERT_FALSE(peers.empty());
+    EXPECT_EQ(peers[0]["event"], "fallback");
+    EXPECT_THAT(peers[0]["reason"].get<std::string>(),
+                HasSubstr("hello.token: required: this endpoint admits the attacker peer with a "
+                          "token only"));
+    for (const Json& d : run.decisions("attacker")) EXPECT_EQ(d["strategy"], "fallback:none");
+  }
+}
+
+TEST_F(Cosim, TraceNeverHoldsTheToken) {
+  TempDir dir;
+  const std::string ep = dir.unix_endpoint("a.sock");
+  ASSERT_EQ(setenv("JAMSIM_TEST_TOKEN", kToken.c_str(), 1), 0);
+  const std::string attacker = with_token(external("attacker", ep), "{env: JAMSIM_TEST_TOKEN}");
+  std::vector<std::string> lines;
+  {
+    PeerProcess peer =
+        test_peer(ep, "attacker", "script", {"--script", kAttackerScript, "--token", kToken});
+    const Outcome run = run_text(kTop + network() + attacker + kScriptedDefender);
+    ASSERT_EQ(run.error, "");
+    EXPECT_EQ(comparable(run), comparable(reference()));
+    const auto peers = run.of("peer");
+    ASSERT_EQ(peers.size(), 1u);
+    EXPECT_EQ(peers[0]["token"], true) << "the trace says a token was used";
+    lines = run.lines;
+  }
+  {
+    PeerProcess peer = test_peer(ep, "attacker", "script", {"--token", kToken, "--bad-token"});
+    const Outcome run = run_text(kTop + network() + attacker + kScriptedDefender);
+    EXPECT_THAT(run.error, HasSubstr("wrong token"));
+    EXPECT_THAT(run.error, ::testing::Not(HasSubstr(kToken)));
+    lines.insert(lines.end(), run.lines.begin(), run.lines.end());
+  }
+  {
+    // A hello that is not JSON is not quoted back: it may hold the token.
+    PeerProcess peer = test_peer(ep, "attacker", "bad-hello", {"--token", kToken});
+    const Outcome run = run_text(kTop + network() + attacker + kScriptedDefender);
+    EXPECT_THAT(run.error, HasSubstr("attacker peer: hello: malformed JSON at byte"));
+    lines.insert(lines.end(), run.lines.begin(), run.lines.end());
+  }
+  unsetenv("JAMSIM_TEST_TOKEN");
+  const std::string reversed(kToken.rbegin(), kToken.rend());
+  for (const std::string& line : lines) {
+    EXPECT_THAT(line, ::testing::Not(HasSubstr(kToken)));
+    EXPECT_THAT(line, ::testing::Not(HasSubstr(reversed))) << "nor the wrong guess";
+  }
+}
+
+TEST_F(Cosim, VersionOnePeerOnLoopbackStillJoins) {
+  const int port = free_tcp_port();
+  ASSERT_GT(port, 0);
+  const std::string ep = "tcp://127.0.0.1:" + std::to_string(port);
+  TempDir dir;
+  const fs::path welcome = dir.path() / "welcome.json";
+  PeerProcess peer =
+      test_peer(ep, "attacker", "script",
+                {"--script", kAttackerScript, "--protocol", "1", "--welcome", welcome.string()});
+  const Outcome run = run_text(kTop + network() + external("attacker", ep) + kScriptedDefender);
+  ASSERT_EQ(run.error, "");
+  EXPECT_EQ(comparable(run), comparable(reference()));
+  EXPECT_EQ(peer.wait(5), 0);
+  EXPECT_EQ(read_json_file(welcome)["welcome"]["protocol"], 1) << "answered in its own version";
+  EXPECT_FALSE(run.of("peer")[0].contains("token"));
+}
+
+TEST_F(Cosim, VersionOnePeerCannotJoinWhereATokenIsNeeded) {
+  TempDir dir;
+  const std::string ep = dir.unix_endpoint("a.sock");
+  PeerProcess peer = test_peer(ep, "attacker", "script", {"--protocol", "1"});
+  const Outcome run =
+      run_text(kTop + network() + with_token(external("attacker", ep, "", 2, 60), kToken) +
+               kScriptedDefender);
+  expect_aborted(run,
+                 "hello.token: required: this endpoint admits the attacker peer with a token "
+                 "only (the peer speaks protocol 1, which has none)");
+}
+
+TEST_F(Cosim, UnixSocketIsPrivate) {
+  TempDir dir;
+  const std::string ep = dir.unix_endpoint("a.sock");
+  const fs::path mode = dir.path() / "mode.json";
+  PeerProcess peer = test_peer(ep, "attacker", "script", {"--welcome", mode.string()});
+  const Outcome run =
+      run_text(kTop + network() + external("attacker", ep) + "defender: {strategy: none}\n");
+  ASSERT_EQ(run.error, "");
+  EXPECT_EQ(peer.wait(5), 0);
+  EXPECT_EQ(read_json_file(mode)["socket_mode"], 0600) << "only jamsim's user may connect";
+
+  // A directory anyone may write to, without the sticky bit: another user could swap the socket.
+  const fs::path open_dir = dir.path() / "open";
+  fs::create_directory(open_dir);
+  ASSERT_EQ(chmod(open_dir.c_str(), 0777), 0);
+  const Outcome refused = run_text(
+      kTop + network() + external("attacker", "unix:" + (open_dir / "a.sock").string(), "", 2, 60) +
+      "defender: {strategy: none}\n");
+  expect_aborted(refused, "is writable by anyone without the sticky bit");
+  EXPECT_LT(refused.seconds, 30.0);
+  EXPECT_FALSE(fs::exists(open_dir / "a.sock"));
+  // With the sticky bit (as /tmp has) no one else can remove or rename the socket: accepted.
+  ASSERT_EQ(chmod(open_dir.c_str(), 01777), 0);
+  const std::string sticky_ep = "unix:" + (open_dir / "a.sock").string();
+  PeerProcess sticky_peer = test_peer(sticky_ep, "attacker", "script");
+  const Outcome sticky =
+      run_text(kTop + network() + external("attacker", sticky_ep) + "defender: {strategy: none}\n");
+  EXPECT_EQ(sticky.error, "");
+}
+
 // ----- the examples, as README runs them
 
 TEST_F(Cosim, ExampleAttackerAndSwarmRunTheExampleScenarios) {
@@ -797,6 +1003,118 @@ TEST(CosimProtocol, EndpointsParse) {
   EXPECT_THROW(PeerEndpoint::parse("tcp://host"), std::invalid_argument);
   EXPECT_THROW(PeerEndpoint::parse("tcp://h:0"), std::invalid_argument);
   EXPECT_THROW(PeerEndpoint::parse("udp://h:1"), std::invalid_argument);
+}
+
+// The inverse of printable() (without clipping): what a reader of a message can do.
+std::string unquote(const std::string& q) {
+  std::string out;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    if (q[i] != '\\') {
+      out += q[i];
+    } else if (q[i + 1] == '\\') {
+      out += '\\';
+      ++i;
+    } else {
+      out += static_cast<char>(std::stoi(q.substr(i + 2, 2), nullptr, 16));
+      i += 3;
+    }
+  }
+  return out;
+}
+
+TEST(CosimProtocol, PeerTextQuotingIsReversible) {
+  EXPECT_NE(printable("\\xff"), printable("\xff"));
+  EXPECT_EQ(printable("\\xff"), "\\\\xff");
+  EXPECT_EQ(printable("\xff"), "\\xff");
+  std::string every_byte;
+  for (int c = 0; c < 256; ++c) every_byte += static_cast<char>(c);
+  for (const std::string& text :
+       {every_byte, std::string("a\\b"), std::string("\\\\x41"), std::string("\\")}) {
+    const std::string quoted = printable(text, 10000);
+    EXPECT_EQ(unquote(quoted), text);
+    for (const char ch : quoted) EXPECT_TRUE(ch >= 0x20 && ch < 0x7f) << "printable ASCII only";
+  }
+  // In a message, the peer's text is quoted once: a fallback reason keeps its escapes single.
+  EXPECT_EQ(clip_message("hello.name: " + printable("\\x01"), 500), "hello.name: \\\\x01");
+}
+
+Scenario load(const std::string& yaml, const std::string& path = "cosim.yaml") {
+  return parse_scenario(yaml, path);
+}
+
+std::string load_error(const std::string& yaml, const std::string& path = "cosim.yaml") {
+  try {
+    (void)parse_scenario(yaml, path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(CosimProtocol, NonLoopbackTcpEndpointNeedsAToken) {
+  auto scenario = [](const std::string& endpoint, const std::string& token = "") {
+    std::string attacker = external("attacker", endpoint);
+    if (!token.empty()) attacker = with_token(attacker, token);
+    return kTop + network() + attacker + kScriptedDefender;
+  };
+  for (const std::string host : {"0.0.0.0", "[::]", "192.168.1.7", "[2001:db8::1]", "example.org"})
+    EXPECT_THAT(load_error(scenario("tcp://" + host + ":5555")),
+                HasSubstr("attacker.endpoint: a TCP endpoint on an address that is not loopback"))
+        << host;
+  for (const std::string host :
+       {"127.0.0.1", "127.3.2.1", "localhost", "[::1]", "[::ffff:127.0.0.1]"})
+    EXPECT_EQ(load_error(scenario("tcp://" + host + ":5555")), "") << host;
+  EXPECT_EQ(load(scenario("tcp://0.0.0.0:5555", kToken)).attacker.external.token, kToken);
+  // The swarm's endpoint too.
+  EXPECT_THAT(load_error(kTop + network(external_swarm("tcp://0.0.0.0:5555")) + kScriptedAttacker +
+                         kScriptedDefender),
+              HasSubstr("network.endpoint: a TCP endpoint on an address that is not loopback"));
+}
+
+TEST(CosimProtocol, TokenIsReadFromTheScenarioAFileOrTheEnvironment) {
+  TempDir dir;
+  const auto scenario = [](const std::string& token) {
+    return kTop + network() + with_token(external("attacker", "unix:/tmp/x.sock"), token) +
+           kScriptedDefender;
+  };
+  const std::string path = (dir.path() / "cosim.yaml").string();
+  { std::ofstream(dir.path() / "a.token") << kToken << "\r\n"; }
+  EXPECT_EQ(load(scenario("{file: a.token}"), path).attacker.external.token, kToken)
+      << "relative to the scenario, one line end dropped";
+  ASSERT_EQ(setenv("JAMSIM_TEST_TOKEN_2", kToken.c_str(), 1), 0);
+  EXPECT_EQ(load(scenario("{env: JAMSIM_TEST_TOKEN_2}")).attacker.external.token, kToken);
+  ASSERT_EQ(setenv("JAMSIM_TEST_TOKEN_2", "has a space", 1), 0);
+  EXPECT_THAT(load_error(scenario("{env: JAMSIM_TEST_TOKEN_2}")),
+              HasSubstr("attacker.token: a token is printable ASCII without spaces"));
+  unsetenv("JAMSIM_TEST_TOKEN_2");
+  EXPECT_THAT(load_error(scenario("{env: JAMSIM_TEST_TOKEN_2}")),
+              HasSubstr("attacker.token.env: the environment variable JAMSIM_TEST_TOKEN_2 is not "
+                        "set"));
+  EXPECT_THAT(load_error(scenario("{file: missing.token}"), path),
+              HasSubstr("attacker.token.file: cannot read the token file"));
+  EXPECT_THAT(load_error(scenario("{env: A, file: b}")),
+              HasSubstr("attacker.token: expected exactly one of env"));
+  EXPECT_THAT(load_error(scenario("\"\"")), HasSubstr("attacker.token: a token must not be empty"));
+  { std::ofstream(dir.path() / "big.token") << std::string(5000, 'x'); }
+  EXPECT_THAT(load_error(scenario("{file: big.token}"), path),
+              HasSubstr("holds more than 1024 bytes"));
+  EXPECT_THAT(load_error(kTop + network() + "attacker:\n  strategy: scripted\n  token: abc\n" +
+                         kAttackerGame + "  script: []\n" + kScriptedDefender),
+              HasSubstr("attacker.token: only strategy external takes this key"));
+  // No message quotes the token, even one that is refused.
+  ASSERT_EQ(setenv("JAMSIM_TEST_TOKEN_2", "secret with space", 1), 0);
+  EXPECT_THAT(load_error(scenario("{env: JAMSIM_TEST_TOKEN_2}")),
+              ::testing::Not(HasSubstr("secret")));
+  unsetenv("JAMSIM_TEST_TOKEN_2");
+}
+
+TEST(CosimProtocol, TokensCompareWhole) {
+  EXPECT_TRUE(same_token("abc", "abc"));
+  EXPECT_FALSE(same_token("abc", "abd"));
+  EXPECT_FALSE(same_token("abc", "ab"));
+  EXPECT_FALSE(same_token("abc", "abcd"));
+  EXPECT_FALSE(same_token("abc", ""));
+  EXPECT_FALSE(same_token("abc", std::string("abc\0", 4)));
 }
 
 }  // namespace

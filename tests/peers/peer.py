@@ -19,8 +19,14 @@ then the BEHAVIOUR starts:
   bad-shape     swarm: answer with one row too few
   overflow      swarm: answer with a number that overflows a double (1e400)
   no-hello      connect and never say hello
+  bad-hello     say a hello that is not JSON (cut short after the token)
 
---protocol sets the version in the hello (default 1). --ready PATH creates PATH once connected;
+--protocol sets the version in the hello (default 2); --token T (default: the JAMSIM_TOKEN
+environment variable) puts a token in it, --bad-token sends its reverse instead.
+--welcome PATH writes the welcome to PATH as {"welcome": ..., "derived": ...}, "derived" being the
+link table this peer computes itself from the welcome's sinr parameters (MODEL.md section 2), so a
+test can check that the welcome tells a peer everything the in-process planner knows, and for a
+unix: endpoint "socket_mode", the permission bits of the socket file. --ready PATH creates PATH once connected;
 --after PATH waits (up to 10 s) for PATH to exist before connecting, so that a test can order two
 peers' connections without guessing at start-up times. Exits 0 after jamsim's bye, 3 after its
 error, 4 when jamsim closes the stream without either.
@@ -87,6 +93,23 @@ def consensus(welcome, active, x):
     return [r[0] for r in nxt] if d == 1 else nxt
 
 
+def derived_link_table(welcome):
+    """[up without boost, up with boost] per jamming level and edge, from the model's parameters."""
+    m = len(welcome["edges"])
+    if welcome["link"] == "binary":
+        return [{"none": [True, True], "normal": [False, True], "strong": [False, False]}] * m
+    p = welcome["sinr"]
+    jam = {"none": 0.0, "normal": p["jam_normal"], "strong": p["jam_strong"]}
+    table = []
+    for e in range(m):
+        row = {}
+        for level, power in jam.items():
+            row[level] = [p["gains"][e] * tx / (p["noise"] + p["jam_gains"][e] * power) >= p["threshold"]
+                          for tx in (p["tx_power"], p["boost_power"])]
+        table.append(row)
+    return table
+
+
 def answer(msg, welcome, script):
     if msg["type"] == "decide":
         lo, hi = msg["commit"]
@@ -114,7 +137,10 @@ def main():
     ap.add_argument("--script", default="{}")
     ap.add_argument("--count", type=int, default=0)
     ap.add_argument("--delay", type=float, default=1.0)
-    ap.add_argument("--protocol", type=int, default=1)
+    ap.add_argument("--protocol", type=int, default=2)
+    ap.add_argument("--token", default=os.environ.get("JAMSIM_TOKEN"))
+    ap.add_argument("--bad-token", action="store_true")
+    ap.add_argument("--welcome")
     ap.add_argument("--ready")
     ap.add_argument("--after")
     args = ap.parse_args()
@@ -133,12 +159,27 @@ def main():
         while sock.recv(65536):
             pass
         return 4
-    io.send({"type": "hello", "protocol": args.protocol, "role": args.role, "name": "test-" + args.behaviour})
+    if args.behaviour == "bad-hello":
+        sock.sendall(('{"type": "hello", "protocol": %d, "role": "%s", "token": "%s\n'
+                      % (args.protocol, args.role, args.token or "")).encode())
+        reply = io.read()
+        return 3 if reply is not None and reply.get("type") == "error" else 4
+    hello = {"type": "hello", "protocol": args.protocol, "role": args.role, "name": "test-" + args.behaviour}
+    if args.token:
+        hello["token"] = args.token[::-1] if args.bad_token else args.token
+    io.send(hello)
     welcome = io.read()
     if welcome is None:
         return 4
     if welcome["type"] == "error":
         return 3
+    if args.welcome:
+        with open(args.welcome + ".part", "w") as out:
+            dump = {"welcome": welcome, "derived": derived_link_table(welcome)}
+            if args.endpoint.startswith("unix:"):
+                dump["socket_mode"] = os.stat(args.endpoint[len("unix:"):]).st_mode & 0o7777
+            json.dump(dump, out)
+        os.replace(args.welcome + ".part", args.welcome)
     answered = 0
     while True:
         msg = io.read()
