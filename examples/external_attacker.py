@@ -85,7 +85,11 @@ def choose(decide, welcome, max_edges):
             score[v] += gap(x, u, v)
         ranked = sorted(range(welcome["agents"]), key=lambda i: -score[i])
     else:
-        ranked = sorted(range(len(edges)), key=lambda e: -gap(x, *edges[e]))
+        # Only edges that normal jamming takes down are worth paying for (with link: sinr some are
+        # not); the welcome's link_table says which (protocol 2; a binary model: all of them).
+        table = welcome.get("link_table")
+        useful = [e for e in range(len(edges)) if table is None or not table[e]["normal"][0]]
+        ranked = sorted(useful, key=lambda e: -gap(x, *edges[e]))
     cost = me["cost"]["normal"]
     spent = me["spent"]
     first, last = decide["commit"]
