@@ -445,6 +445,15 @@ struct PeerHub::Impl {
     return nullptr;
   }
 
+  static std::string unknown_hello_key(const Json& j) {
+    for (const auto& item : j.items())
+      if (item.key() != "type" && item.key() != "protocol" && item.key() != "role" &&
+          item.key() != "name" && item.key() != "token")
+        return "hello." + printable(item.key(), 40) +
+               ": unknown key (expected one of: type, protocol, role, name, token)";
+    return "";
+  }
+
   // Why a well-formed hello from `who` cannot be admitted (empty: it can), and its version.
   std::string hello_problem(const Json& j, const Expected& who, int& version) const {
     const auto protocol = j.find("protocol");
@@ -511,14 +520,10 @@ struct PeerHub::Impl {
       refuse(p, who, "hello.type: expected \"hello\" (the first message)");
       return;
     }
-    for (const auto& item : j.items())
-      if (item.key() != "type" && item.key() != "protocol" && item.key() != "role" &&
-          item.key() != "name" && item.key() != "token") {
-        refuse(p, who,
-               "hello." + printable(item.key(), 40) +
-                   ": unknown key (expected one of: type, protocol, role, name, token)");
-        return;
-      }
+    if (const std::string why = unknown_hello_key(j); !why.empty()) {
+      refuse(p, who, why);
+      return;
+    }
     if (role == j.end() || !role->is_string() || who == nullptr) {
       refuse(p, who, "hello.role: required: attacker, defender or swarm");
       return;
