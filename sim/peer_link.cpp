@@ -328,6 +328,7 @@ struct PeerHub::Impl {
         acc.bind(where);
       } else {
         namespace fs = std::filesystem;
+        check_socket_directory(ep.path);
         std::error_code fec;
         const fs::file_status st = fs::symlink_status(ep.path, fec);
         // A socket file left by an earlier run would make bind fail; anything else is not ours.
@@ -335,7 +336,6 @@ struct PeerHub::Impl {
           fs::remove(ep.path, fec);
         else if (fs::exists(st))
           throw std::runtime_error(ep.path + " exists and is not a socket");
-        check_socket_directory(ep.path);
         const Proto::endpoint where{asio::local::stream_protocol::endpoint(ep.path)};
         acc.open(where.protocol());
         acc.bind(where);
