@@ -533,7 +533,12 @@ class ScenarioParser {
     if (const auto t = f.get("join_timeout")) peer.join_timeout = r_.positive(*t);
     if (const auto t = f.get("reply_timeout")) peer.reply_timeout = r_.positive(*t);
     if (const auto t = f.get("token")) peer.token = parse_token(*t);
-    const PeerEndpoint ep = PeerEndpoint::parse(peer.endpoint);
+    PeerEndpoint ep;
+    try {
+      ep = PeerEndpoint::parse(peer.endpoint);
+    } catch (const std::invalid_argument& e) {
+      r_.fail(endpoint, e.what());  // should the two parsers ever differ: still an input error
+    }
     if (ep.kind == PeerEndpoint::Kind::tcp && !is_loopback_host(ep.host) && peer.token.empty())
       r_.fail(endpoint, "a TCP endpoint on an address that is not loopback (" + clip(ep.host) +
                             ") needs a token, or anyone who can reach the port could steer the "
