@@ -38,6 +38,7 @@ class CosimSession final : public Process {
   struct Peer {
     std::string role;
     std::string endpoint;
+    bool token = false;
     bool abort = true;
     PeerEvent::Fallback fallback = PeerEvent::Fallback::none;
     PeerChannel* channel = nullptr;

@@ -17,6 +17,7 @@ struct PeerEvent {
   std::string peer;      // attacker, defender, swarm
   std::string name;      // joined: the name the peer gave in its hello
   std::string endpoint;  // joined: where it connected
+  bool token = false;    // joined: it proved a token (the trace never holds the token itself)
   Fallback fallback = Fallback::none;
   std::string reason;  // fallback: what went wrong
 };

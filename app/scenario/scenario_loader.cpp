@@ -12,6 +12,7 @@
 #include <climits>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -28,6 +29,8 @@
 #include <vector>
 
 #include "app/errors/input_error.hpp"
+#include "app/scenario/endpoint.hpp"
+#include "app/scenario/peer_token.hpp"
 #include "app/scenario/scenario.hpp"
 #include "app/scenario/scenario_parser.hpp"
 #include "app/scenario/yaml_reader.hpp"
@@ -98,7 +101,7 @@ Val ScenarioParser::load_root() {
 void ScenarioParser::parse_network(const Val& v) {
   const Fields net =
       r_.fields(v, {"agents", "edges", "weights", "x0", "link", "dynamics", "endpoint",
-                    "join_timeout", "reply_timeout", "on_error", "fallback"});
+                    "join_timeout", "reply_timeout", "on_error", "fallback", "token"});
   parse_agents(net.require("agents"));
   const Val edges_val = net.require("edges");
   parse_edges(edges_val);
@@ -131,7 +134,7 @@ void ScenarioParser::parse_network(const Val& v) {
     if (r_.word(*dyn, {"consensus", "external"}) == "external")
       out_.dynamics = Scenario::Dynamics::external;
   const bool external = out_.dynamics == Scenario::Dynamics::external;
-  for (const char* key : {"endpoint", "join_timeout", "reply_timeout", "on_error", "fallback"}) {
+  for (const char* key : {"endpoint", "join_timeout", "reply_timeout", "on_error", "fallback", "token"}) {
     const auto x = net.get(key);
     if (x && !external)
       r_.fail(x->key_mark, x->path,
@@ -151,10 +154,15 @@ void ScenarioParser::parse_network(const Val& v) {
 ExternalPeerConfig ScenarioParser::parse_peer(const Fields& f, bool may_fall_back) {
   ExternalPeerConfig peer;
   const Val endpoint = f.require("endpoint");
-  check_endpoint(endpoint);
+  const PeerEndpoint ep = check_endpoint(endpoint);
   peer.endpoint = r_.text(endpoint);
   if (const auto t = f.get("join_timeout")) peer.join_timeout = r_.positive(*t);
   if (const auto t = f.get("reply_timeout")) peer.reply_timeout = r_.positive(*t);
+  if (const auto t = f.get("token")) peer.token = parse_token(*t);
+  if (ep.kind == PeerEndpoint::Kind::tcp && !is_loopback_host(ep.host) && peer.token.empty())
+    r_.fail(endpoint, "a TCP endpoint on an address that is not loopback (" + clip(ep.host) +
+                          ") needs a token, or anyone who can reach the port could steer the "
+                          "run: add token: {env: NAME} or token: {file: PATH}");
   const auto on_error = f.get("on_error");
   if (on_error) r_.word(*on_error, {"abort"});
   if (!may_fall_back) return peer;
@@ -186,10 +194,10 @@ PlayerConfig ScenarioParser::parse_player(Role role, const Val& v) {
   const Fields pf = attacker
                         ? r_.fields(v, {"mode", "strategy", "energy", "cost", "horizon", "period",
                                         "offset", "schedule", "script", "endpoint", "join_timeout",
-                                        "reply_timeout", "on_error", "fallback"})
+                                        "reply_timeout", "on_error", "fallback", "token"})
                         : r_.fields(v, {"strategy", "energy", "cost", "horizon", "period", "offset",
                                         "schedule", "script", "endpoint", "join_timeout",
-                                        "reply_timeout", "on_error", "fallback"});
+                                        "reply_timeout", "on_error", "fallback", "token"});
   PlayerConfig config;
   PlayerSpec ps;
 
@@ -207,7 +215,7 @@ PlayerConfig ScenarioParser::parse_player(Role role, const Val& v) {
 
   // External peer keys: only strategy external takes them.
   bool fallback_rh = false;
-  for (const char* key : {"endpoint", "join_timeout", "reply_timeout", "on_error", "fallback"}) {
+  for (const char* key : {"endpoint", "join_timeout", "reply_timeout", "on_error", "fallback", "token"}) {
     const auto x = pf.get(key);
     if (x && config.strategy != StrategyKind::external)
       r_.fail(x->key_mark, x->path,
@@ -296,29 +304,44 @@ void ScenarioParser::parse_player_script(Role role, const Fields& pf, PlayerConf
   config.script = parse_script(role, *script_val, ps);
 }
 
-void ScenarioParser::check_endpoint(const Val& v) const {
-  const std::string s = r_.text(v);
-  const std::string tcp = "tcp://";
-  const std::string unix_prefix = "unix:";
-  if (s.rfind(tcp, 0) == 0) {
-    const std::string rest = s.substr(tcp.size());
-    const std::size_t colon = rest.rfind(':');
-    if (colon == std::string::npos || colon == 0)
-      r_.fail(v, "expected tcp://HOST:PORT, got '" + clip(s) + "'");
-    const std::string port = rest.substr(colon + 1);
-    std::int64_t p = 0;
-    const bool digits = !port.empty() && is_int_literal(port) && port[0] != '-' && port[0] != '+' &&
-                        port.size() <= 5;
-    if (digits) std::from_chars(port.data(), port.data() + port.size(), p);
-    if (!digits || p < 1 || p > 65535)
-      r_.fail(v, "the port of '" + clip(s) + "' must be an integer in 1..65535");
-    return;
+// One grammar for the loader and the transport (app/scenario/endpoint.hpp).
+PeerEndpoint ScenarioParser::check_endpoint(const Val& v) const {
+  try {
+    return PeerEndpoint::parse(r_.text(v));
+  } catch (const std::invalid_argument& e) {
+    r_.fail(v, e.what());
   }
-  if (s.rfind(unix_prefix, 0) == 0) {
-    if (s.size() == unix_prefix.size()) r_.fail(v, "unix: needs a socket path, as in unix:/tmp/x");
-    return;
+}
+
+// A peer's token: a literal string, {env: NAME} or {file: PATH} (relative to the scenario's
+// directory). No message quotes it.
+std::string ScenarioParser::parse_token(const Val& v) const {
+  std::string token;
+  if (v.node.IsMap()) {
+    const Fields tf = r_.fields(v, {"env", "file"});
+    const auto env = tf.get("env");
+    const auto file = tf.get("file");
+    if (env.has_value() == file.has_value())
+      r_.fail(v, "expected exactly one of env (a variable's name) and file (a path)");
+    if (env) {
+      const std::string name = r_.text(*env);
+      const char* value = name.empty() ? nullptr : std::getenv(name.c_str());
+      if (value == nullptr) r_.fail(*env, "the environment variable " + clip(name) + " is not set");
+      token = value;
+    } else {
+      std::filesystem::path where = r_.text(*file);
+      if (where.is_relative()) where = std::filesystem::path(out_.path).parent_path() / where;
+      try {
+        token = read_token_file(where.string());
+      } catch (const std::runtime_error& e) {
+        r_.fail(*file, e.what());
+      }
+    }
+  } else {
+    token = r_.text(v);
   }
-  r_.fail(v, "expected \"tcp://127.0.0.1:PORT\" or \"unix:PATH\", got '" + clip(s) + "'");
+  if (const std::string why = token_problem(token); !why.empty()) r_.fail(v, why);
+  return token;
 }
 
 // ----- planner and summary

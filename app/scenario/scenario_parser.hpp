@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "app/scenario/scenario.hpp"
+#include "app/scenario/endpoint.hpp"
 #include "app/scenario/yaml_reader.hpp"
 
 namespace jamsim::scenario_detail {
@@ -74,7 +75,8 @@ class ScenarioParser {
                                   const std::string& strategy, PlayerSpec& ps) const;
   void parse_player_script(Role role, const Fields& pf, PlayerConfig& config,
                            const std::string& strategy, const PlayerSpec& ps) const;
-  void check_endpoint(const Val& v) const;
+  PeerEndpoint check_endpoint(const Val& v) const;
+  std::string parse_token(const Val& v) const;
   void parse_planner(const Val& v);
   void parse_summary(const Val& v);
 

@@ -233,6 +233,7 @@ void Recorder::handle(const Event& event, Kernel& kernel) {
       if (p.kind == PeerEvent::Kind::joined) {
         j["name"] = p.name;
         j["endpoint"] = p.endpoint;
+        if (p.token) j["token"] = true;  // that the peer proved a token, never the token
       } else {
         j["fallback"] = to_string(p.fallback);
         j["reason"] = p.reason;

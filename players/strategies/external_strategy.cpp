@@ -154,9 +154,9 @@ class ReplyReader {
   std::string peer_;
 };
 
-}  // namespace
-
-std::string printable(const std::string& text, std::size_t max) {
+// Printable ASCII kept, any other byte as \xNN, a backslash as \\ when `escape_backslash`; at
+// most `max` bytes, then "...".
+std::string ascii_only(const std::string& text, std::size_t max, bool escape_backslash) {
   std::string out;
   for (const char ch : text) {
     if (out.size() >= max) {
@@ -164,7 +164,9 @@ std::string printable(const std::string& text, std::size_t max) {
       break;
     }
     const auto c = static_cast<unsigned char>(ch);
-    if (c >= 0x20 && c < 0x7f) {
+    if (ch == '\\' && escape_backslash) {
+      out += "\\\\";
+    } else if (c >= 0x20 && c < 0x7f) {
       out += ch;
     } else {
       char buf[8];
@@ -173,6 +175,16 @@ std::string printable(const std::string& text, std::size_t max) {
     }
   }
   return out;
+}
+
+}  // namespace
+
+std::string printable(const std::string& text, std::size_t max) {
+  return ascii_only(text, max, true);
+}
+
+std::string clip_message(const std::string& text, std::size_t max) {
+  return ascii_only(text, max, false);
 }
 
 std::string decide_message(const Snapshot& s, int steps) {
@@ -381,7 +393,8 @@ Plan ExternalStrategy::ask_peer(const Snapshot& snapshot, int steps) {
 Plan ExternalStrategy::fall_back(const Snapshot& snapshot, int steps, const std::string& reason) {
   const bool rh = options_.fallback_rolling_horizon;
   name_ = rh ? "fallback:rolling-horizon" : "fallback:none";
-  if (notice_) notice_(FallbackNotice{channel_.role(), rh, printable(reason, 500)});
+  // The reason quotes the peer already (printable); only clip it, so its escapes stay single.
+  if (notice_) notice_(FallbackNotice{channel_.role(), rh, clip_message(reason, 500)});
   if (rh) return RollingHorizonPlanner(options_.planner).plan(snapshot, steps);
   Plan plan;
   plan.actions.resize(static_cast<std::size_t>(steps));
