@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -19,6 +20,24 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 const fs::path kRoot = JAMSIM_SOURCE_DIR;
+const fs::path kGoldenTraces = kRoot / "tests" / "golden" / "traces";
+
+// The stems of the files in `dir` whose names end in `suffix`, sorted: the golden list is what
+// is on disk, so a scenario added or a golden file left behind cannot go unnoticed.
+std::vector<std::string> stems(const fs::path& dir, const std::string& suffix) {
+  std::vector<std::string> out;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string file = entry.path().filename().string();
+    if (file.size() > suffix.size() && file.ends_with(suffix))
+      out.push_back(file.substr(0, file.size() - suffix.size()));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<std::string> shipped_scenarios() {
+  return stems(kRoot / "scenarios", ".yaml");
+}
 
 std::vector<std::string> read_lines(const fs::path& p) {
   std::ifstream in(p);
@@ -49,7 +68,7 @@ class ShippedScenario : public ::testing::TestWithParam<std::string> {};
 TEST_P(ShippedScenario, TraceMatchesGolden) {
   const std::string name = GetParam();
   const auto run = run_shipped(name);
-  const fs::path golden = kRoot / "tests" / "golden" / "traces" / (name + ".trace.jsonl");
+  const fs::path golden = kGoldenTraces / (name + ".trace.jsonl");
   if (std::getenv("JAMSIM_REGENERATE_GOLDEN") != nullptr) {
     std::ofstream out(golden);
     for (const std::string& line : run.lines) out << line << "\n";
@@ -62,20 +81,23 @@ TEST_P(ShippedScenario, TraceMatchesGolden) {
     ASSERT_EQ(run.lines[i], expected[i]) << name << " line " << i + 1;
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedScenario,
-                         ::testing::Values("paper-case-1", "paper-case-2",
-                                           "paper-case-1-costly-strong", "mirror-defender-longer",
-                                           "offsets", "explicit-schedule", "node-attack-fig2",
-                                           "scripted-waste", "scripted-node-mode"),
+// Every scenarios/*.yaml, read when the test binary starts.
+INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedScenario, ::testing::ValuesIn(shipped_scenarios()),
                          test_name);
 
 TEST(ShippedScenarios, EveryScenarioFileHasAGoldenTrace) {
-  for (const auto& entry : fs::directory_iterator(kRoot / "scenarios")) {
-    if (entry.path().extension() != ".yaml") continue;
-    const auto golden =
-        kRoot / "tests" / "golden" / "traces" / (entry.path().stem().string() + ".trace.jsonl");
-    EXPECT_TRUE(fs::exists(golden)) << entry.path() << " has no golden trace";
-  }
+  const auto scenarios = shipped_scenarios();
+  ASSERT_FALSE(scenarios.empty()) << "no scenarios/*.yaml under " << kRoot;
+  for (const std::string& name : scenarios)
+    EXPECT_TRUE(fs::exists(kGoldenTraces / (name + ".trace.jsonl")))
+        << "scenarios/" << name << ".yaml has no golden trace";
+}
+
+TEST(ShippedScenarios, EveryGoldenTraceHasItsScenario) {
+  // A golden file whose scenario was renamed or removed would otherwise never be compared.
+  for (const std::string& name : stems(kGoldenTraces, ".trace.jsonl"))
+    EXPECT_TRUE(fs::exists(kRoot / "scenarios" / (name + ".yaml")))
+        << "tests/golden/traces/" << name << ".trace.jsonl has no scenarios/" << name << ".yaml";
 }
 
 class ModelSequence : public ::testing::TestWithParam<std::string> {};
