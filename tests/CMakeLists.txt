@@ -17,23 +17,26 @@ jamsim_test(sim/test_kernel.cpp jamsim_kernel)
 
 jamsim_test(agents/test_mask.cpp jamsim_agents)
 jamsim_test(agents/test_graph.cpp jamsim_agents)
+jamsim_test(agents/test_clustering.cpp jamsim_agents)
 jamsim_test(agents/test_consensus.cpp jamsim_agents)
 jamsim_test(agents/test_link_model.cpp jamsim_agents)
 jamsim_test(agents/test_connectivity.cpp jamsim_agents)
 
 jamsim_test(players/test_energy_schedule.cpp jamsim_players_core)
 jamsim_test(players/game/test_tie_break.cpp jamsim_players_game)
+jamsim_test(players/game/test_jam_game.cpp jamsim_players_game)
 # The seeded random scenarios of tests/support build a Scenario (app/scenario).
 jamsim_test(players/game/test_disagreement_bound.cpp jamsim_players_game jamsim_scenario)
 jamsim_test(players/search/test_planner.cpp jamsim_players_search)
 jamsim_test(players/search/test_planner_paper_equations.cpp jamsim_players_search jamsim_scenario)
 jamsim_test(players/search/test_baseline_planner.cpp jamsim_baseline jamsim_bench_cases
             jamsim_scenario)
-jamsim_test(players/process/test_player_process.cpp jamsim_run jamsim_version)
+jamsim_test(players/process/test_player_process.cpp jamsim_run)
 
 jamsim_test(app/scenario/test_scenario_loader.cpp jamsim_scenario)
 jamsim_test(app/scenario/test_scenario_errors.cpp jamsim_scenario)
 jamsim_test(app/cosim/test_cosim.cpp jamsim_run)
+jamsim_test(app/trace/test_recorder.cpp jamsim_run jamsim_version)
 jamsim_test(app/run/test_golden_traces.cpp jamsim_run)
 jamsim_test(app/run/test_plots.cpp jamsim_run)
 jamsim_test(app/run/test_planner_properties.cpp jamsim_run)

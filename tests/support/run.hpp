@@ -1,0 +1,58 @@
+// Runs a scenario in memory and hands back its trace, as lines and as parsed JSON events, with
+// helpers to pick events out of it. Every run-level test uses this one helper.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "app/run/simulation.hpp"
+#include "app/scenario/scenario.hpp"
+#include "app/trace/line_writer.hpp"
+
+namespace jamsim::testing {
+
+struct TraceRun {
+  Scenario scenario;
+  std::vector<nlohmann::json> events;
+  RunSummary summary;
+
+  std::vector<nlohmann::json> of(const std::string& type) const {
+    std::vector<nlohmann::json> out;
+    for (const nlohmann::json& e : events)
+      if (e["type"] == type) out.push_back(e);
+    return out;
+  }
+  std::vector<nlohmann::json> decisions(const std::string& player) const {
+    std::vector<nlohmann::json> out;
+    for (const nlohmann::json& e : of("decision"))
+      if (e["player"] == player) out.push_back(e);
+    return out;
+  }
+  nlohmann::json step(Step k) const {
+    for (const nlohmann::json& e : of("step"))
+      if (e["k"] == k) return e;
+    ADD_FAILURE() << "no step record for k = " << k;
+    return nlohmann::json{};
+  }
+  nlohmann::json summary_event() const {
+    const std::vector<nlohmann::json> s = of("summary");
+    EXPECT_EQ(s.size(), 1u);
+    return s.empty() ? nlohmann::json{} : s.back();
+  }
+};
+
+// A scenario given as YAML text, run as `command` would run it.
+inline TraceRun run_text(const std::string& text,
+                         const std::string& command = "jamsim run test.yaml") {
+  TraceRun run;
+  run.scenario = parse_scenario(text, "test.yaml");
+  MemoryLineWriter trace;
+  RunOptions options;
+  options.command = command;
+  run.summary = run_simulation(run.scenario, options, &trace, nullptr);
+  for (const std::string& line : trace.lines) run.events.push_back(nlohmann::json::parse(line));
+  return run;
+}
+
+}  // namespace jamsim::testing
