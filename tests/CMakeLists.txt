@@ -29,6 +29,7 @@ jamsim_test(players/game/test_jam_game.cpp jamsim_players_game)
 jamsim_test(players/game/test_disagreement_bound.cpp jamsim_players_game jamsim_scenario)
 jamsim_test(players/search/test_planner.cpp jamsim_players_search)
 jamsim_test(players/search/test_planner_paper_equations.cpp jamsim_players_search jamsim_scenario)
+jamsim_test(players/search/test_planner_conformance.cpp jamsim_baseline)
 jamsim_test(players/search/test_baseline_planner.cpp jamsim_baseline jamsim_bench_cases
             jamsim_scenario)
 jamsim_test(players/process/test_player_process.cpp jamsim_run)

@@ -1,6 +1,6 @@
-// Seeded random small scenarios for property tests: connected graphs with m <= 6, random
-// horizons, periods, offsets, energies and costs, both attack modes. Everything is drawn from the
-// generator handed in, so a failing seed reproduces exactly.
+// Seeded random small scenarios for whole-run property tests: random horizons, periods, offsets,
+// energies and costs, both attack modes, on the graphs of support/random_game.hpp. Everything is
+// drawn from the generator handed in, so a failing seed reproduces exactly.
 #pragma once
 
 #include <algorithm>
@@ -9,6 +9,7 @@
 #include <string>
 
 #include "app/scenario/scenario.hpp"
+#include "support/random_game.hpp"
 
 namespace jamsim::testing {
 
@@ -20,33 +21,6 @@ struct RandomScenarioShape {
   bool allow_node_mode = true;
   bool allow_offsets = true;
 };
-
-inline double uniform(std::mt19937& rng, double lo, double hi) {
-  return std::uniform_real_distribution<double>(lo, hi)(rng);
-}
-inline int pick(std::mt19937& rng, int lo, int hi) {
-  return std::uniform_int_distribution<int>(lo, hi)(rng);
-}
-
-inline Graph random_graph(std::mt19937& rng, int n, int max_edges) {
-  std::vector<Edge> edges;
-  // A random spanning tree keeps the graph connected; extra edges are added without repeats.
-  for (int v = 1; v < n; ++v) edges.push_back({pick(rng, 0, v - 1), v});
-  const int extra = pick(rng, 0, std::max(0, max_edges - (n - 1)));
-  for (int tries = 0; tries < 50 && static_cast<int>(edges.size()) < n - 1 + extra; ++tries) {
-    const int u = pick(rng, 0, n - 1);
-    const int v = pick(rng, 0, n - 1);
-    if (u == v) continue;
-    const bool seen = std::any_of(edges.begin(), edges.end(), [&](const Edge& e) {
-      return (e.u == u && e.v == v) || (e.u == v && e.v == u);
-    });
-    if (!seen) edges.push_back({u, v});
-  }
-  const int most = max_degree(n, edges);
-  std::vector<double> weights;
-  for (std::size_t e = 0; e < edges.size(); ++e) weights.push_back(uniform(rng, 0.05, 0.9 / most));
-  return Graph(n, edges, weights);
-}
 
 inline PlayerSpec random_player(std::mt19937& rng, const RandomScenarioShape& shape) {
   PlayerSpec p;
