@@ -5,19 +5,13 @@
 #include <vector>
 
 #include "agents/consensus.hpp"
+#include "support/graphs.hpp"
 
 namespace jamsim {
 namespace {
 
-State column(std::vector<double> v) {
-  State x(static_cast<Eigen::Index>(v.size()), 1);
-  for (std::size_t i = 0; i < v.size(); ++i) x(static_cast<Eigen::Index>(i), 0) = v[i];
-  return x;
-}
-
-Graph path3() {
-  return Graph(3, {{0, 1}, {1, 2}}, {0.25, 0.25});
-}
+using testing::column;
+using testing::path3;
 
 void expect_column(const State& x, std::vector<double> want) {
   ASSERT_EQ(x.rows(), static_cast<Eigen::Index>(want.size()));

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "agents/graph.hpp"
+#include "support/graphs.hpp"
 
 namespace jamsim {
 namespace {
@@ -16,10 +17,7 @@ using ::testing::DoubleEq;
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 
-// 0 - 1 - 2, edge 0 = (0,1), edge 1 = (1,2).
-Graph path3() {
-  return Graph(3, {{0, 1}, {1, 2}}, {0.25, 0.25});
-}
+using testing::path3;
 
 TEST(Graph, Accessors) {
   const Graph g(4, {{0, 1}, {2, 1}, {3, 0}}, {0.1, 0.2, 0.3});

@@ -9,6 +9,11 @@
 
 namespace jamsim::testing {
 
+// 0 - 1 - 2: edge 0 = (0,1), edge 1 = (1,2), weights 0.25 (the paper's path of three agents).
+inline Graph path3() {
+  return Graph(3, {{0, 1}, {1, 2}}, {0.25, 0.25});
+}
+
 // One agent's state per entry, as a column (dimension 1).
 inline State column(const std::vector<double>& v) {
   State x(static_cast<Eigen::Index>(v.size()), 1);

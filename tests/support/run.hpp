@@ -1,5 +1,7 @@
 // Runs a scenario in memory and hands back its trace, as lines and as parsed JSON events, with
-// helpers to pick events out of it. Every run-level test uses this one helper.
+// helpers to pick events out of it. The run-level tests share this one helper (the co-simulation
+// tests keep their own `Outcome` in tests/app/cosim/test_cosim.cpp, which another branch edits;
+// it can fold into this one when that lands).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -14,6 +16,7 @@ namespace jamsim::testing {
 
 struct TraceRun {
   Scenario scenario;
+  std::vector<std::string> lines;
   std::vector<nlohmann::json> events;
   RunSummary summary;
 
@@ -42,17 +45,29 @@ struct TraceRun {
   }
 };
 
+// A trace's list of edges or nodes.
+inline std::vector<int> ints(const nlohmann::json& j) {
+  return j.get<std::vector<int>>();
+}
+
+// The scenario run as `options.command` (by default `jamsim run PATH`) would run it.
+inline TraceRun run_in_memory(const Scenario& scenario, RunOptions options = {}) {
+  TraceRun run;
+  run.scenario = scenario;
+  if (options.command.empty()) options.command = "jamsim run " + scenario.path;
+  MemoryLineWriter trace;
+  run.summary = run_simulation(run.scenario, options, &trace, nullptr);
+  run.lines = trace.lines;
+  for (const std::string& line : trace.lines) run.events.push_back(nlohmann::json::parse(line));
+  return run;
+}
+
 // A scenario given as YAML text, run as `command` would run it.
 inline TraceRun run_text(const std::string& text,
                          const std::string& command = "jamsim run test.yaml") {
-  TraceRun run;
-  run.scenario = parse_scenario(text, "test.yaml");
-  MemoryLineWriter trace;
   RunOptions options;
   options.command = command;
-  run.summary = run_simulation(run.scenario, options, &trace, nullptr);
-  for (const std::string& line : trace.lines) run.events.push_back(nlohmann::json::parse(line));
-  return run;
+  return run_in_memory(parse_scenario(text, "test.yaml"), options);
 }
 
 }  // namespace jamsim::testing

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "players/snapshot.hpp"
+#include "support/graphs.hpp"
 
 namespace jamsim::testing {
 
@@ -28,10 +29,6 @@ struct GameSetup {
   double cost_recover = 1.0;
   AttackMode mode = AttackMode::edge;
 };
-
-inline Graph path3() {
-  return Graph(3, {{0, 1}, {1, 2}}, {0.25, 0.25});
-}
 
 inline std::shared_ptr<const GameSpec> make_game(const GameSetup& g, Graph graph = path3()) {
   auto spec = std::make_shared<GameSpec>();

@@ -11,7 +11,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "support/trace_lines.hpp"
+#include "support/param_names.hpp"
+#include "support/run.hpp"
 
 namespace jamsim {
 namespace {
@@ -47,20 +48,12 @@ std::vector<std::string> read_lines(const fs::path& p) {
 }
 
 // A shipped scenario run as `jamsim run scenarios/NAME.yaml` from the repository root would be.
-testing::MemoryRun run_shipped(const std::string& name) {
+testing::TraceRun run_shipped(const std::string& name) {
   Scenario s = load_scenario((kRoot / "scenarios" / (name + ".yaml")).string());
   s.path = "scenarios/" + name + ".yaml";
   RunOptions options;
   options.command = "jamsim run " + s.path;
   return testing::run_in_memory(s, options);
-}
-
-// gtest names may not contain '-'.
-std::string test_name(const ::testing::TestParamInfo<std::string>& param) {
-  std::string n = param.param;
-  for (char& c : n)
-    if (c == '-') c = '_';
-  return n;
 }
 
 class ShippedScenario : public ::testing::TestWithParam<std::string> {};
@@ -83,7 +76,7 @@ TEST_P(ShippedScenario, TraceMatchesGolden) {
 
 // Every scenarios/*.yaml, read when the test binary starts.
 INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedScenario, ::testing::ValuesIn(shipped_scenarios()),
-                         test_name);
+                         testing::ParamName());
 
 TEST(ShippedScenarios, EveryScenarioFileHasAGoldenTrace) {
   const auto scenarios = shipped_scenarios();
@@ -105,7 +98,7 @@ class ModelSequence : public ::testing::TestWithParam<std::string> {};
 TEST_P(ModelSequence, PaperCaseFollowsModelStepByStep) {
   const std::string name = GetParam();
   const auto run = run_shipped(name);
-  const auto steps = run.of_type("step");
+  const auto steps = run.of("step");
   const auto expected = read_lines(kRoot / "tests" / "golden" / "model" / (name + ".steps.jsonl"));
   ASSERT_EQ(expected.size(), steps.size() + 1) << "one line per step and a summary";
   for (std::size_t k = 0; k < steps.size(); ++k) {
@@ -125,7 +118,7 @@ TEST_P(ModelSequence, PaperCaseFollowsModelStepByStep) {
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperCases, ModelSequence,
-                         ::testing::Values("paper-case-1", "paper-case-2"), test_name);
+                         ::testing::Values("paper-case-1", "paper-case-2"), testing::ParamName());
 
 TEST(Determinism, SameScenarioSameBinarySameBytes) {
   for (const std::string name : {"paper-case-1", "node-attack-fig2", "scripted-waste"}) {

@@ -7,7 +7,7 @@
 #include <set>
 
 #include "support/random_scenario.hpp"
-#include "support/trace_lines.hpp"
+#include "support/run.hpp"
 
 namespace jamsim {
 namespace {
@@ -15,9 +15,7 @@ namespace {
 using nlohmann::json;
 using testing::run_in_memory;
 
-std::vector<int> ints(const json& j) {
-  return j.get<std::vector<int>>();
-}
+using testing::ints;
 
 Scenario with_same_timing(Scenario s, std::mt19937& rng) {
   auto game = std::make_shared<GameSpec>(*s.game);
@@ -46,7 +44,7 @@ TEST(PlannerProperties, EnergyNeverExceedsSupply) {
   std::mt19937 rng(1);
   for (int i = 0; i < kScenarios; ++i) {
     const auto run = run_in_memory(testing::random_scenario(rng, kSteps));
-    for (const json& step : run.of_type("step")) {
+    for (const json& step : run.of("step")) {
       ASSERT_LE(step["spent_A"].get<double>(), step["supply_A"].get<double>() + 1e-9)
           << "scenario " << i;
       ASSERT_LE(step["spent_D"].get<double>(), step["supply_D"].get<double>() + 1e-9)
@@ -70,7 +68,7 @@ TEST(PlannerProperties, EqualTimingMakesBothPlansAgreeAndNothingIsWasted) {
     const auto run = run_in_memory(with_same_timing(testing::random_scenario(rng, kSteps), rng));
     std::map<Step, json> attacker;
     std::map<Step, json> defender;
-    for (const json& d : run.of_type("decision"))
+    for (const json& d : run.of("decision"))
       (d["player"] == "attacker" ? attacker : defender)[d["k"].get<Step>()] = d;
     ASSERT_EQ(attacker.size(), defender.size()) << "scenario " << i;
     for (const auto& [k, a] : attacker) {
@@ -96,8 +94,8 @@ TEST(PlannerProperties, CommittedActionsAreAppliedAsCommitted) {
   for (int i = 0; i < kScenarios; ++i) {
     const auto run = run_in_memory(testing::random_scenario(rng, kSteps));
     std::map<Step, json> steps;
-    for (const json& s : run.of_type("step")) steps[s["k"].get<Step>()] = s;
-    for (const json& d : run.of_type("decision")) {
+    for (const json& s : run.of("step")) steps[s["k"].get<Step>()] = s;
+    for (const json& d : run.of("decision")) {
       const Step first = d["commit"][0].get<Step>();
       const Step last = d["commit"][1].get<Step>();
       for (Step t = first; t <= last && t < kSteps; ++t) {
@@ -120,8 +118,8 @@ TEST(PlannerProperties, DefenderRecoversOnlyNormallyJammedEdgesWhereItDecides) {
   for (int i = 0; i < kScenarios; ++i) {
     const auto run = run_in_memory(testing::random_scenario(rng, kSteps));
     std::map<Step, json> steps;
-    for (const json& s : run.of_type("step")) steps[s["k"].get<Step>()] = s;
-    for (const json& d : run.of_type("decision")) {
+    for (const json& s : run.of("step")) steps[s["k"].get<Step>()] = s;
+    for (const json& d : run.of("decision")) {
       if (d["player"] != "defender") continue;
       const Step k = d["k"].get<Step>();
       const auto normal = ints(steps.at(k)["normal"]);

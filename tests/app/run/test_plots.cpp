@@ -15,6 +15,7 @@
 #include "app/run/simulation.hpp"
 #include "app/scenario/scenario.hpp"
 #include "app/trace/line_writer.hpp"
+#include "support/param_names.hpp"
 
 namespace jamsim {
 namespace {
@@ -109,12 +110,7 @@ TEST_P(PlotTrace, WritesEveryFigure) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, PlotTrace, ::testing::Values("paper-case-1", "scripted-waste"),
-                         [](const auto& p) {
-                           std::string name = p.param;
-                           for (char& c : name)
-                             if (c == '-') c = '_';
-                           return name;
-                         });
+                         testing::ParamName());
 
 class PlotTraceInput : public PlotTrace {};
 

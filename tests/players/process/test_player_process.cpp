@@ -19,12 +19,9 @@ using Json = nlohmann::json;
 using ::testing::ElementsAre;
 using ::testing::IsEmpty;
 
+using testing::ints;
 using testing::run_text;
 using testing::TraceRun;
-
-std::vector<int> ints(const Json& j) {
-  return j.get<std::vector<int>>();
-}
 
 // ---------------------------------------------------------------------------------------------
 // Scripted edge attacks and recoveries.
