@@ -9,7 +9,7 @@
 namespace jamsim {
 namespace {
 
-using testing::column;
+using test::column;
 using ::testing::ElementsAre;
 
 TEST(Clustering, UnionClusters) {

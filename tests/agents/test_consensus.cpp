@@ -10,8 +10,8 @@
 namespace jamsim {
 namespace {
 
-using testing::column;
-using testing::path3;
+using test::column;
+using test::path3;
 
 void expect_column(const State& x, std::vector<double> want) {
   ASSERT_EQ(x.rows(), static_cast<Eigen::Index>(want.size()));

@@ -17,7 +17,7 @@ using ::testing::DoubleEq;
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 
-using testing::path3;
+using test::path3;
 
 TEST(Graph, Accessors) {
   const Graph g(4, {{0, 1}, {2, 1}, {3, 0}}, {0.1, 0.2, 0.3});

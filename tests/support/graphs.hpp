@@ -6,8 +6,9 @@
 
 #include "agents/consensus.hpp"
 #include "agents/graph.hpp"
+#include "support/alias.hpp"
 
-namespace jamsim::testing {
+namespace jamsim::test {
 
 // 0 - 1 - 2: edge 0 = (0,1), edge 1 = (1,2), weights 0.25 (the paper's path of three agents).
 inline Graph path3() {
@@ -21,4 +22,4 @@ inline State column(const std::vector<double>& v) {
   return x;
 }
 
-}  // namespace jamsim::testing
+}  // namespace jamsim::test

@@ -2,11 +2,13 @@
 // letters, digits and '_', and a scenario's name has '-'.
 #pragma once
 
+#include "support/alias.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
 
-namespace jamsim::testing {
+namespace jamsim::test {
 
 struct ParamName {
   std::string operator()(const ::testing::TestParamInfo<std::string>& info) const {
@@ -17,4 +19,4 @@ struct ParamName {
   }
 };
 
-}  // namespace jamsim::testing
+}  // namespace jamsim::test

@@ -11,8 +11,9 @@
 
 #include "players/game_spec.hpp"
 #include "players/snapshot.hpp"
+#include "support/alias.hpp"
 
-namespace jamsim::testing {
+namespace jamsim::test {
 
 inline double uniform(std::mt19937& rng, double lo, double hi) {
   return std::uniform_real_distribution<double>(lo, hi)(rng);
@@ -160,4 +161,4 @@ inline Decision random_decision(std::mt19937& rng, int min_m = 2, int max_m = 6,
   return d;
 }
 
-}  // namespace jamsim::testing
+}  // namespace jamsim::test

@@ -9,9 +9,10 @@
 #include <string>
 
 #include "app/scenario/scenario.hpp"
+#include "support/alias.hpp"
 #include "support/random_game.hpp"
 
-namespace jamsim::testing {
+namespace jamsim::test {
 
 struct RandomScenarioShape {
   int min_agents = 3;
@@ -58,4 +59,4 @@ inline Scenario random_scenario(std::mt19937& rng, Step steps,
   return s;
 }
 
-}  // namespace jamsim::testing
+}  // namespace jamsim::test

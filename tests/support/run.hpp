@@ -11,8 +11,9 @@
 #include "app/run/simulation.hpp"
 #include "app/scenario/scenario.hpp"
 #include "app/trace/line_writer.hpp"
+#include "support/alias.hpp"
 
-namespace jamsim::testing {
+namespace jamsim::test {
 
 struct TraceRun {
   Scenario scenario;
@@ -70,4 +71,4 @@ inline TraceRun run_text(const std::string& text,
   return run_in_memory(parse_scenario(text, "test.yaml"), options);
 }
 
-}  // namespace jamsim::testing
+}  // namespace jamsim::test

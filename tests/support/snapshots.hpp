@@ -7,9 +7,10 @@
 #include <vector>
 
 #include "players/snapshot.hpp"
+#include "support/alias.hpp"
 #include "support/graphs.hpp"
 
-namespace jamsim::testing {
+namespace jamsim::test {
 
 struct PlayerSetup {
   double kappa = 1.0;
@@ -81,4 +82,4 @@ inline Action recover(Mask m) {
   return a;
 }
 
-}  // namespace jamsim::testing
+}  // namespace jamsim::test

@@ -48,12 +48,12 @@ std::vector<std::string> read_lines(const fs::path& p) {
 }
 
 // A shipped scenario run as `jamsim run scenarios/NAME.yaml` from the repository root would be.
-testing::TraceRun run_shipped(const std::string& name) {
+test::TraceRun run_shipped(const std::string& name) {
   Scenario s = load_scenario((kRoot / "scenarios" / (name + ".yaml")).string());
   s.path = "scenarios/" + name + ".yaml";
   RunOptions options;
   options.command = "jamsim run " + s.path;
-  return testing::run_in_memory(s, options);
+  return test::run_in_memory(s, options);
 }
 
 class ShippedScenario : public ::testing::TestWithParam<std::string> {};
@@ -76,7 +76,7 @@ TEST_P(ShippedScenario, TraceMatchesGolden) {
 
 // Every scenarios/*.yaml, read when the test binary starts.
 INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedScenario, ::testing::ValuesIn(shipped_scenarios()),
-                         testing::ParamName());
+                         test::ParamName());
 
 TEST(ShippedScenarios, EveryScenarioFileHasAGoldenTrace) {
   const auto scenarios = shipped_scenarios();
@@ -118,7 +118,7 @@ TEST_P(ModelSequence, PaperCaseFollowsModelStepByStep) {
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperCases, ModelSequence,
-                         ::testing::Values("paper-case-1", "paper-case-2"), testing::ParamName());
+                         ::testing::Values("paper-case-1", "paper-case-2"), test::ParamName());
 
 TEST(Determinism, SameScenarioSameBinarySameBytes) {
   for (const std::string name : {"paper-case-1", "node-attack-fig2", "scripted-waste"}) {
@@ -132,9 +132,9 @@ TEST(Determinism, SimulationsSideBySideDoNotInterfere) {
   // Two runs interleaved in one process: the kernel is an object, not a global.
   Scenario a = load_scenario((kRoot / "scenarios" / "paper-case-1.yaml").string());
   Scenario b = load_scenario((kRoot / "scenarios" / "paper-case-2.yaml").string());
-  const auto a1 = testing::run_in_memory(a);
-  const auto b1 = testing::run_in_memory(b);
-  const auto a2 = testing::run_in_memory(a);
+  const auto a1 = test::run_in_memory(a);
+  const auto b1 = test::run_in_memory(b);
+  const auto a2 = test::run_in_memory(a);
   EXPECT_EQ(a1.lines, a2.lines);
   EXPECT_NE(a1.lines, b1.lines);
 }

@@ -13,15 +13,15 @@ namespace jamsim {
 namespace {
 
 using nlohmann::json;
-using testing::run_in_memory;
+using test::run_in_memory;
 
-using testing::ints;
+using test::ints;
 
 Scenario with_same_timing(Scenario s, std::mt19937& rng) {
   auto game = std::make_shared<GameSpec>(*s.game);
-  const int h = testing::pick(rng, 1, 3);
-  const int period = testing::pick(rng, 1, h);
-  const int offset = testing::pick(rng, 0, 1);
+  const int h = test::pick(rng, 1, 3);
+  const int period = test::pick(rng, 1, h);
+  const int offset = test::pick(rng, 0, 1);
   for (auto& p : game->players) {
     p.horizon = h;
     p.schedule = DecisionSchedule::periodic(period, offset);
@@ -43,7 +43,7 @@ constexpr Step kSteps = 12;
 TEST(PlannerProperties, EnergyNeverExceedsSupply) {
   std::mt19937 rng(1);
   for (int i = 0; i < kScenarios; ++i) {
-    const auto run = run_in_memory(testing::random_scenario(rng, kSteps));
+    const auto run = run_in_memory(test::random_scenario(rng, kSteps));
     for (const json& step : run.of("step")) {
       ASSERT_LE(step["spent_A"].get<double>(), step["supply_A"].get<double>() + 1e-9)
           << "scenario " << i;
@@ -56,7 +56,7 @@ TEST(PlannerProperties, EnergyNeverExceedsSupply) {
 TEST(PlannerProperties, DefenderReplanningEveryStepNeverWastes) {
   std::mt19937 rng(2);
   for (int i = 0; i < kScenarios; ++i) {
-    const auto run = run_in_memory(with_defender_period_one(testing::random_scenario(rng, kSteps)));
+    const auto run = run_in_memory(with_defender_period_one(test::random_scenario(rng, kSteps)));
     EXPECT_EQ(run.summary.wasted_defender, 0.0) << "scenario " << i;
   }
 }
@@ -65,7 +65,7 @@ TEST(PlannerProperties, EqualTimingMakesBothPlansAgreeAndNothingIsWasted) {
   std::mt19937 rng(3);
   int compared = 0;
   for (int i = 0; i < kScenarios; ++i) {
-    const auto run = run_in_memory(with_same_timing(testing::random_scenario(rng, kSteps), rng));
+    const auto run = run_in_memory(with_same_timing(test::random_scenario(rng, kSteps), rng));
     std::map<Step, json> attacker;
     std::map<Step, json> defender;
     for (const json& d : run.of("decision"))
@@ -92,7 +92,7 @@ TEST(PlannerProperties, EqualTimingMakesBothPlansAgreeAndNothingIsWasted) {
 TEST(PlannerProperties, CommittedActionsAreAppliedAsCommitted) {
   std::mt19937 rng(4);
   for (int i = 0; i < kScenarios; ++i) {
-    const auto run = run_in_memory(testing::random_scenario(rng, kSteps));
+    const auto run = run_in_memory(test::random_scenario(rng, kSteps));
     std::map<Step, json> steps;
     for (const json& s : run.of("step")) steps[s["k"].get<Step>()] = s;
     for (const json& d : run.of("decision")) {
@@ -116,7 +116,7 @@ TEST(PlannerProperties, DefenderRecoversOnlyNormallyJammedEdgesWhereItDecides) {
   std::mt19937 rng(5);
   int decisions = 0;
   for (int i = 0; i < kScenarios; ++i) {
-    const auto run = run_in_memory(testing::random_scenario(rng, kSteps));
+    const auto run = run_in_memory(test::random_scenario(rng, kSteps));
     std::map<Step, json> steps;
     for (const json& s : run.of("step")) steps[s["k"].get<Step>()] = s;
     for (const json& d : run.of("decision")) {

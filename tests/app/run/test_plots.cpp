@@ -110,7 +110,7 @@ TEST_P(PlotTrace, WritesEveryFigure) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, PlotTrace, ::testing::Values("paper-case-1", "scripted-waste"),
-                         testing::ParamName());
+                         test::ParamName());
 
 class PlotTraceInput : public PlotTrace {};
 

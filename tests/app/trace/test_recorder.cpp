@@ -16,9 +16,9 @@ namespace jamsim {
 namespace {
 
 using Json = nlohmann::json;
+using test::run_text;
+using test::TraceRun;
 using ::testing::ElementsAre;
-using testing::run_text;
-using testing::TraceRun;
 
 const char* const kHeaderScenario = R"(name: scripted-a
 steps: 8

@@ -15,15 +15,15 @@
 namespace jamsim {
 namespace {
 
-using testing::pick;
-using testing::uniform;
+using test::pick;
+using test::uniform;
 
 TEST(DisagreementCeiling, HoldsAlongRandomRunsAndStaysCloseToZ) {
   std::mt19937 rng(20261219);
   for (int run = 0; run < 3000; ++run) {
     const int n = pick(rng, 2, 8);
     const int d = pick(rng, 1, 2);
-    const Graph g = testing::random_graph(rng, n, n * (n - 1) / 2);  // weights sum below 1
+    const Graph g = test::random_graph(rng, n, n * (n - 1) / 2);  // weights sum below 1
     State x(n, d);
     const bool near = run % 2 == 0;
     for (int i = 0; i < n; ++i)

@@ -13,9 +13,9 @@
 namespace jamsim {
 namespace {
 
-using testing::GameSetup;
-using testing::make_game;
-using testing::make_snapshot;
+using test::GameSetup;
+using test::make_game;
+using test::make_snapshot;
 
 const std::vector<double> kX0{1, 2, 4};
 
@@ -84,9 +84,9 @@ TEST(JamGameRules, DefenderMovesAreAffordableSubsetsOfRecoverableEdges) {
   attack.strong = 0b10;
   game.defender_moves(0, 0.0, attack, moves);
   EXPECT_EQ(moves, (std::vector<Mask>{0, 0b01}));
-  game.defender_moves(0, 0.0, testing::normal(0b11), moves);
+  game.defender_moves(0, 0.0, test::normal(0b11), moves);
   EXPECT_EQ(moves, (std::vector<Mask>{0, 0b01, 0b10}));  // budget 1: one edge at most
-  game.defender_moves(1, 0.0, testing::normal(0b11), moves);
+  game.defender_moves(1, 0.0, test::normal(0b11), moves);
   EXPECT_EQ(moves, (std::vector<Mask>{0, 0b01, 0b10, 0b11}));
 }
 
@@ -105,14 +105,14 @@ TEST(JamGameRules, KnownMovesFollowSectionSix) {
   EXPECT_EQ(a0.opponent_game_end(2), 2);
   // At k=1 the defender's decision of step 0 covers step 1; its next is at 2.
   Snapshot s1 = make_snapshot(spec, Role::attacker, 1, kX0);
-  s1.opponent_commitments = {{1, testing::recover(0b01)}};
+  s1.opponent_commitments = {{1, test::recover(0b01)}};
   const JamGame a1(s1);
-  EXPECT_EQ(a1.known_move(Role::defender, 1), testing::recover(0b01));
+  EXPECT_EQ(a1.known_move(Role::defender, 1), test::recover(0b01));
   EXPECT_FALSE(a1.known_move(Role::defender, 2).has_value());
   EXPECT_EQ(a1.opponent_horizon_end(), 3);
   // The defender at k=0 sees the attacker's move of step 0 and nothing after it.
-  const JamGame d0(make_snapshot(spec, Role::defender, 0, kX0, 0, 0, testing::normal(0b10)));
-  EXPECT_EQ(d0.known_move(Role::attacker, 0), testing::normal(0b10));
+  const JamGame d0(make_snapshot(spec, Role::defender, 0, kX0, 0, 0, test::normal(0b10)));
+  EXPECT_EQ(d0.known_move(Role::attacker, 0), test::normal(0b10));
   EXPECT_FALSE(d0.known_move(Role::attacker, 1).has_value());
   EXPECT_FALSE(d0.known_move(Role::defender, 0).has_value());  // its own moves are free
 }

@@ -19,9 +19,9 @@ using Json = nlohmann::json;
 using ::testing::ElementsAre;
 using ::testing::IsEmpty;
 
-using testing::ints;
-using testing::run_text;
-using testing::TraceRun;
+using test::ints;
+using test::run_text;
+using test::TraceRun;
 
 // ---------------------------------------------------------------------------------------------
 // Scripted edge attacks and recoveries.

@@ -21,11 +21,11 @@
 namespace jamsim {
 namespace {
 
-using testing::pick;
-using testing::uniform;
+using test::pick;
+using test::uniform;
 
-using testing::Decision;
-using testing::random_decision;
+using test::Decision;
+using test::random_decision;
 
 std::string describe(const Plan& p) {
   std::string out = "value " + std::to_string(p.value) + " actions";

@@ -15,9 +15,9 @@
 namespace jamsim {
 namespace {
 
-using testing::GameSetup;
-using testing::make_game;
-using testing::make_snapshot;
+using test::GameSetup;
+using test::make_game;
+using test::make_snapshot;
 
 const std::vector<double> kX0{1, 2, 4};
 
@@ -31,7 +31,7 @@ TEST(PlannerSingleStage, AttackerAloneJamsTheEdgeThatSeparatesMost) {
   g.defender.period = std::nullopt;  // never decides: does nothing, known to the attacker
   const Plan p = decide(make_snapshot(make_game(g), Role::attacker, 0, kX0));
   ASSERT_EQ(p.actions.size(), 1u);
-  EXPECT_EQ(p.actions[0], testing::normal(0b10));
+  EXPECT_EQ(p.actions[0], test::normal(0b10));
   EXPECT_DOUBLE_EQ(p.value, 12.875);
 }
 
@@ -40,8 +40,8 @@ TEST(PlannerSingleStage, AttackerJamsStronglyWhenTheDefenderWouldRecover) {
   g.attacker = {2, 1, 1, 1};
   g.defender = {1, 1, 1, 1};
   const Plan p = decide(make_snapshot(make_game(g), Role::attacker, 0, kX0));
-  EXPECT_EQ(p.actions[0], testing::strong(0b10));
-  EXPECT_EQ(p.expected_opponent[0], testing::recover(0));
+  EXPECT_EQ(p.actions[0], test::strong(0b10));
+  EXPECT_EQ(p.expected_opponent[0], test::recover(0));
   EXPECT_DOUBLE_EQ(p.value, 12.875);
 }
 
@@ -53,8 +53,8 @@ TEST(PlannerSingleStage, AttackerSpreadsNormalJamsWhenStrongIsTooDear) {
   // Normal on both edges: the defender can recover one and picks e1 (z 9.5 < 12.875), which
   // still beats a single normal jam that would be recovered (z 7.625).
   const Plan p = decide(make_snapshot(make_game(g), Role::attacker, 0, kX0));
-  EXPECT_EQ(p.actions[0], testing::normal(0b11));
-  EXPECT_EQ(p.expected_opponent[0], testing::recover(0b10));
+  EXPECT_EQ(p.actions[0], test::normal(0b11));
+  EXPECT_EQ(p.expected_opponent[0], test::recover(0b10));
   EXPECT_DOUBLE_EQ(p.value, 9.5);
 }
 
@@ -62,8 +62,8 @@ TEST(PlannerSingleStage, DefenderRecoversTheEdgeThatJoinsMost) {
   GameSetup g;
   g.defender = {1, 1, 1, 1};
   const Plan p =
-      decide(make_snapshot(make_game(g), Role::defender, 0, kX0, 0, 0, testing::normal(0b11)));
-  EXPECT_EQ(p.actions[0], testing::recover(0b10));
+      decide(make_snapshot(make_game(g), Role::defender, 0, kX0, 0, 0, test::normal(0b11)));
+  EXPECT_EQ(p.actions[0], test::recover(0b10));
   EXPECT_DOUBLE_EQ(p.value, -9.5);
 }
 
@@ -74,7 +74,7 @@ TEST(PlannerSingleStage, DefenderNeverTriesAStronglyJammedEdge) {
   attack.normal = 0b01;
   attack.strong = 0b10;
   const Plan p = decide(make_snapshot(make_game(g), Role::defender, 0, kX0, 0, 0, attack));
-  EXPECT_EQ(p.actions[0], testing::recover(0b01));
+  EXPECT_EQ(p.actions[0], test::recover(0b01));
 }
 
 TEST(PlannerTies, PoorAttackerPrefersFewerEdgesRichAttackerMore) {
@@ -87,7 +87,7 @@ TEST(PlannerTies, PoorAttackerPrefersFewerEdgesRichAttackerMore) {
   g.attacker = {5, 2, 1, 1};  // rho 2 >= 2 and enough in hand: rich
   // Two edges; of those, normal jamming costs least; so N = {e0, e1}, S = {}.
   EXPECT_EQ(decide(make_snapshot(make_game(g), Role::attacker, 0, kX0)).actions[0],
-            testing::normal(0b11));
+            test::normal(0b11));
 }
 
 TEST(PlannerTies, PoorDefenderPrefersFewerEdgesRichDefenderMore) {
@@ -95,12 +95,12 @@ TEST(PlannerTies, PoorDefenderPrefersFewerEdgesRichDefenderMore) {
   g.a = 0;
   g.b = 0;
   g.defender = {2, 1, 1, 1};
-  const Action attack = testing::normal(0b11);
+  const Action attack = test::normal(0b11);
   EXPECT_EQ(decide(make_snapshot(make_game(g), Role::defender, 0, kX0, 0, 0, attack)).actions[0],
-            testing::recover(0));
+            test::recover(0));
   g.defender = {2, 2, 1, 1};
   EXPECT_EQ(decide(make_snapshot(make_game(g), Role::defender, 0, kX0, 0, 0, attack)).actions[0],
-            testing::recover(0b11));
+            test::recover(0b11));
 }
 
 TEST(PlannerTies, EqualValueCountAndCostGoToTheSmallerMask) {
@@ -109,7 +109,7 @@ TEST(PlannerTies, EqualValueCountAndCostGoToTheSmallerMask) {
   g.b = 1;  // cutting either edge of the path gives c = -4, so u^A = 4 either way
   g.defender.period = std::nullopt;
   const Plan p = decide(make_snapshot(make_game(g), Role::attacker, 0, kX0));
-  EXPECT_EQ(p.actions[0], testing::normal(0b01));
+  EXPECT_EQ(p.actions[0], test::normal(0b01));
   EXPECT_DOUBLE_EQ(p.value, 4.0);
 }
 
@@ -176,7 +176,7 @@ TEST(PlannerReuse, ScratchKeptAcrossDecisionsNeverCarriesOneScenariosValuesToAno
   for (int round = 0; round < 2; ++round)
     for (const auto& spec : {path, triangle, path})
       for (const Role who : {Role::attacker, Role::defender}) {
-        const Snapshot s = make_snapshot(spec, who, 2, {1, 2, 4, 8}, 0.5, 0.0, testing::normal(0));
+        const Snapshot s = make_snapshot(spec, who, 2, {1, 2, 4, 8}, 0.5, 0.0, test::normal(0));
         const Plan got = reused.plan(s, 1);
         const Plan fresh = plan_on_fresh_thread(s);
         EXPECT_EQ(got.actions, fresh.actions);

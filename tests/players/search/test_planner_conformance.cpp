@@ -23,11 +23,11 @@
 namespace jamsim {
 namespace {
 
-using testing::Decision;
-using testing::pick;
-using testing::random_attack;
-using testing::random_decision;
-using testing::uniform;
+using test::Decision;
+using test::pick;
+using test::random_attack;
+using test::random_decision;
+using test::uniform;
 
 // The baseline's tree grows as (pairs per stage)^h: decisions over this many of its nodes are
 // left out of the cases (and counted), so the suite stays fast under ASan.

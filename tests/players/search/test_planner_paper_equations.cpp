@@ -135,30 +135,29 @@ class PaperEquations {
 };
 
 Snapshot random_state(std::mt19937& rng, Role who) {
-  testing::GameSetup g;
-  g.attacker = {testing::uniform(rng, 0.5, 3), testing::uniform(rng, 0.5, 2.5), 3, 1};
-  g.defender = {testing::uniform(rng, 0.5, 3), testing::uniform(rng, 0.5, 2), 2, 1};
-  g.b = testing::pick(rng, 0, 1) == 0 ? 0.0 : 0.7;
-  g.cost_strong =
-      std::vector<double>{1.5, 2, 3}[static_cast<std::size_t>(testing::pick(rng, 0, 2))];
-  const int n = testing::pick(rng, 3, 4);
-  const auto spec = testing::make_game(g, testing::random_graph(rng, n, 4));
-  const Step k = testing::pick(rng, 0, 4);
+  test::GameSetup g;
+  g.attacker = {test::uniform(rng, 0.5, 3), test::uniform(rng, 0.5, 2.5), 3, 1};
+  g.defender = {test::uniform(rng, 0.5, 3), test::uniform(rng, 0.5, 2), 2, 1};
+  g.b = test::pick(rng, 0, 1) == 0 ? 0.0 : 0.7;
+  g.cost_strong = std::vector<double>{1.5, 2, 3}[static_cast<std::size_t>(test::pick(rng, 0, 2))];
+  const int n = test::pick(rng, 3, 4);
+  const auto spec = test::make_game(g, test::random_graph(rng, n, 4));
+  const Step k = test::pick(rng, 0, 4);
   std::vector<double> x;
-  for (int i = 0; i < n; ++i) x.push_back(testing::uniform(rng, -3, 3));
+  for (int i = 0; i < n; ++i) x.push_back(test::uniform(rng, -3, 3));
   // Spend some of what was supplied before k, as a run would have.
   const double sa =
-      testing::uniform(rng, 0, spec->player(Role::attacker).energy.supply(k - 1 < 0 ? 0 : k - 1));
+      test::uniform(rng, 0, spec->player(Role::attacker).energy.supply(k - 1 < 0 ? 0 : k - 1));
   const double sd =
-      testing::uniform(rng, 0, spec->player(Role::defender).energy.supply(k - 1 < 0 ? 0 : k - 1));
-  Snapshot s = testing::make_snapshot(spec, who, k, x, k == 0 ? 0 : sa, k == 0 ? 0 : sd);
+      test::uniform(rng, 0, spec->player(Role::defender).energy.supply(k - 1 < 0 ? 0 : k - 1));
+  Snapshot s = test::make_snapshot(spec, who, k, x, k == 0 ? 0 : sa, k == 0 ? 0 : sd);
   if (who == Role::defender) {
     // Some affordable attacker move of step k.
     const JamGame game(s);
     std::vector<AttackerMove> moves;
     game.attacker_moves(k, s.spent[0], moves);
     s.attacker_now =
-        moves[static_cast<std::size_t>(testing::pick(rng, 0, static_cast<int>(moves.size()) - 1))]
+        moves[static_cast<std::size_t>(test::pick(rng, 0, static_cast<int>(moves.size()) - 1))]
             .action;
   }
   return s;
