@@ -1,7 +1,9 @@
 include(GoogleTest)
 
 # One binary per source file; the folders mirror the source tree, and each test links the
-# smallest library it needs (so a test of the model cannot lean on the application).
+# smallest library it needs (so a test of the model cannot lean on the application). The support
+# headers follow the same layers: graphs.hpp (agents), snapshots.hpp and random_game.hpp
+# (players), run.hpp and random_scenario.hpp (app).
 function(jamsim_test src)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -25,13 +27,11 @@ jamsim_test(agents/test_connectivity.cpp jamsim_agents)
 jamsim_test(players/test_energy_schedule.cpp jamsim_players_core)
 jamsim_test(players/game/test_tie_break.cpp jamsim_players_game)
 jamsim_test(players/game/test_jam_game.cpp jamsim_players_game)
-# The seeded random scenarios of tests/support build a Scenario (app/scenario).
-jamsim_test(players/game/test_disagreement_bound.cpp jamsim_players_game jamsim_scenario)
+jamsim_test(players/game/test_disagreement_bound.cpp jamsim_players_game)
 jamsim_test(players/search/test_planner.cpp jamsim_players_search)
-jamsim_test(players/search/test_planner_paper_equations.cpp jamsim_players_search jamsim_scenario)
+jamsim_test(players/search/test_planner_paper_equations.cpp jamsim_players_search)
 jamsim_test(players/search/test_planner_conformance.cpp jamsim_baseline)
-jamsim_test(players/search/test_baseline_planner.cpp jamsim_baseline jamsim_bench_cases
-            jamsim_scenario)
+jamsim_test(players/search/test_baseline_planner.cpp jamsim_baseline jamsim_bench_cases)
 jamsim_test(players/process/test_player_process.cpp jamsim_run)
 
 jamsim_test(app/scenario/test_scenario_loader.cpp jamsim_scenario)

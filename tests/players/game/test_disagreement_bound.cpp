@@ -10,7 +10,7 @@
 
 #include "agents/consensus.hpp"
 #include "players/game/disagreement_bound.hpp"
-#include "support/random_scenario.hpp"
+#include "support/random_game.hpp"
 
 namespace jamsim {
 namespace {

@@ -10,7 +10,7 @@
 #include "players/game/jam_game.hpp"
 #include "players/game/tie_break.hpp"
 #include "players/search/rolling_horizon.hpp"
-#include "support/random_scenario.hpp"
+#include "support/random_game.hpp"
 #include "support/snapshots.hpp"
 
 namespace jamsim {
