@@ -20,8 +20,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "players/strategies/external_strategy.hpp"
 #include "app/scenario/peer_token.hpp"
+#include "players/strategies/external_strategy.hpp"
 
 namespace jamsim {
 namespace {
@@ -222,7 +222,6 @@ void check_socket_directory(const std::string& path) {
 }
 
 }  // namespace
-
 
 struct PeerHub::Impl {
   struct Expected {

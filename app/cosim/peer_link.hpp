@@ -17,7 +17,6 @@ namespace jamsim {
 // A line longer than this (without its newline) breaks the protocol.
 inline constexpr std::size_t kMaxPeerLine = std::size_t{1} << 20;
 
-
 // The outcome of one expected peer's join.
 struct PeerJoin {
   bool joined = false;

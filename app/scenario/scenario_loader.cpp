@@ -134,7 +134,8 @@ void ScenarioParser::parse_network(const Val& v) {
     if (r_.word(*dyn, {"consensus", "external"}) == "external")
       out_.dynamics = Scenario::Dynamics::external;
   const bool external = out_.dynamics == Scenario::Dynamics::external;
-  for (const char* key : {"endpoint", "join_timeout", "reply_timeout", "on_error", "fallback", "token"}) {
+  for (const char* key :
+       {"endpoint", "join_timeout", "reply_timeout", "on_error", "fallback", "token"}) {
     const auto x = net.get(key);
     if (x && !external)
       r_.fail(x->key_mark, x->path,
@@ -215,7 +216,8 @@ PlayerConfig ScenarioParser::parse_player(Role role, const Val& v) {
 
   // External peer keys: only strategy external takes them.
   bool fallback_rh = false;
-  for (const char* key : {"endpoint", "join_timeout", "reply_timeout", "on_error", "fallback", "token"}) {
+  for (const char* key :
+       {"endpoint", "join_timeout", "reply_timeout", "on_error", "fallback", "token"}) {
     const auto x = pf.get(key);
     if (x && config.strategy != StrategyKind::external)
       r_.fail(x->key_mark, x->path,

@@ -13,8 +13,8 @@
 #include <utility>
 #include <vector>
 
-#include "app/scenario/scenario.hpp"
 #include "app/scenario/endpoint.hpp"
+#include "app/scenario/scenario.hpp"
 #include "app/scenario/yaml_reader.hpp"
 
 namespace jamsim::scenario_detail {

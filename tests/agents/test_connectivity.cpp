@@ -188,7 +188,7 @@ TEST(Connectivity, AgreesWithBruteForceOnRandomGraphs) {
   for (int trial = 0; trial < 60; ++trial) {
     const int n = std::uniform_int_distribution<int>(2, 8)(rng);
     const Graph g = random_connected(rng, n, std::uniform_int_distribution<int>(0, 8)(rng));
-    SCOPED_TRACE(testing::Message()
+    SCOPED_TRACE(::testing::Message()
                  << "trial " << trial << ": n = " << n << ", m = " << g.edge_count());
     EXPECT_THAT(*edge_theta(g), ElementsAreArray(brute_theta(g)));
     EXPECT_EQ(edge_connectivity(g), brute_lambda(g));

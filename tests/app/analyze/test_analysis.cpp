@@ -85,7 +85,7 @@ class TempDir {
 
 std::string write_run(const TempDir& dir, const std::string& scenario, const std::string& name) {
   const Scenario s = load_scenario(scenario);
-  const auto run = testing::run_in_memory(s);
+  const auto run = test::run_in_memory(s);
   std::string text;
   for (const std::string& line : run.lines) text += line + "\n";
   return dir.file(name, text);

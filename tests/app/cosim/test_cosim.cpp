@@ -26,12 +26,12 @@
 #include "app/cli/commands.hpp"
 #include "app/cosim/external_swarm.hpp"
 #include "app/cosim/peer_link.hpp"
+#include "app/errors/input_error.hpp"
 #include "app/run/simulation.hpp"
+#include "app/scenario/peer_token.hpp"
 #include "app/scenario/scenario.hpp"
 #include "app/trace/line_writer.hpp"
 #include "players/strategies/external_strategy.hpp"
-#include "app/errors/input_error.hpp"
-#include "app/scenario/peer_token.hpp"
 
 extern char** environ;
 

@@ -5,12 +5,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
-#include "support/trace_lines.hpp"
+#include "support/param_names.hpp"
+#include "support/run.hpp"
 
 namespace jamsim {
 namespace {
@@ -19,6 +21,24 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 const fs::path kRoot = JAMSIM_SOURCE_DIR;
+const fs::path kGoldenTraces = kRoot / "tests" / "golden" / "traces";
+
+// The stems of the files in `dir` whose names end in `suffix`, sorted: the golden list is what
+// is on disk, so a scenario added or a golden file left behind cannot go unnoticed.
+std::vector<std::string> stems(const fs::path& dir, const std::string& suffix) {
+  std::vector<std::string> out;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string file = entry.path().filename().string();
+    if (file.size() > suffix.size() && file.ends_with(suffix))
+      out.push_back(file.substr(0, file.size() - suffix.size()));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<std::string> shipped_scenarios() {
+  return stems(kRoot / "scenarios", ".yaml");
+}
 
 std::vector<std::string> read_lines(const fs::path& p) {
   std::ifstream in(p);
@@ -28,20 +48,12 @@ std::vector<std::string> read_lines(const fs::path& p) {
 }
 
 // A shipped scenario run as `jamsim run scenarios/NAME.yaml` from the repository root would be.
-testing::MemoryRun run_shipped(const std::string& name) {
+test::TraceRun run_shipped(const std::string& name) {
   Scenario s = load_scenario((kRoot / "scenarios" / (name + ".yaml")).string());
   s.path = "scenarios/" + name + ".yaml";
   RunOptions options;
   options.command = "jamsim run " + s.path;
-  return testing::run_in_memory(s, options);
-}
-
-// gtest names may not contain '-'.
-std::string test_name(const ::testing::TestParamInfo<std::string>& param) {
-  std::string n = param.param;
-  for (char& c : n)
-    if (c == '-') c = '_';
-  return n;
+  return test::run_in_memory(s, options);
 }
 
 class ShippedScenario : public ::testing::TestWithParam<std::string> {};
@@ -49,7 +61,7 @@ class ShippedScenario : public ::testing::TestWithParam<std::string> {};
 TEST_P(ShippedScenario, TraceMatchesGolden) {
   const std::string name = GetParam();
   const auto run = run_shipped(name);
-  const fs::path golden = kRoot / "tests" / "golden" / "traces" / (name + ".trace.jsonl");
+  const fs::path golden = kGoldenTraces / (name + ".trace.jsonl");
   if (std::getenv("JAMSIM_REGENERATE_GOLDEN") != nullptr) {
     std::ofstream out(golden);
     for (const std::string& line : run.lines) out << line << "\n";
@@ -62,20 +74,23 @@ TEST_P(ShippedScenario, TraceMatchesGolden) {
     ASSERT_EQ(run.lines[i], expected[i]) << name << " line " << i + 1;
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedScenario,
-                         ::testing::Values("paper-case-1", "paper-case-2",
-                                           "paper-case-1-costly-strong", "mirror-defender-longer",
-                                           "offsets", "explicit-schedule", "node-attack-fig2",
-                                           "scripted-waste", "scripted-node-mode"),
-                         test_name);
+// Every scenarios/*.yaml, read when the test binary starts.
+INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedScenario, ::testing::ValuesIn(shipped_scenarios()),
+                         test::ParamName());
 
 TEST(ShippedScenarios, EveryScenarioFileHasAGoldenTrace) {
-  for (const auto& entry : fs::directory_iterator(kRoot / "scenarios")) {
-    if (entry.path().extension() != ".yaml") continue;
-    const auto golden =
-        kRoot / "tests" / "golden" / "traces" / (entry.path().stem().string() + ".trace.jsonl");
-    EXPECT_TRUE(fs::exists(golden)) << entry.path() << " has no golden trace";
-  }
+  const auto scenarios = shipped_scenarios();
+  ASSERT_FALSE(scenarios.empty()) << "no scenarios/*.yaml under " << kRoot;
+  for (const std::string& name : scenarios)
+    EXPECT_TRUE(fs::exists(kGoldenTraces / (name + ".trace.jsonl")))
+        << "scenarios/" << name << ".yaml has no golden trace";
+}
+
+TEST(ShippedScenarios, EveryGoldenTraceHasItsScenario) {
+  // A golden file whose scenario was renamed or removed would otherwise never be compared.
+  for (const std::string& name : stems(kGoldenTraces, ".trace.jsonl"))
+    EXPECT_TRUE(fs::exists(kRoot / "scenarios" / (name + ".yaml")))
+        << "tests/golden/traces/" << name << ".trace.jsonl has no scenarios/" << name << ".yaml";
 }
 
 class ModelSequence : public ::testing::TestWithParam<std::string> {};
@@ -83,7 +98,7 @@ class ModelSequence : public ::testing::TestWithParam<std::string> {};
 TEST_P(ModelSequence, PaperCaseFollowsModelStepByStep) {
   const std::string name = GetParam();
   const auto run = run_shipped(name);
-  const auto steps = run.of_type("step");
+  const auto steps = run.of("step");
   const auto expected = read_lines(kRoot / "tests" / "golden" / "model" / (name + ".steps.jsonl"));
   ASSERT_EQ(expected.size(), steps.size() + 1) << "one line per step and a summary";
   for (std::size_t k = 0; k < steps.size(); ++k) {
@@ -103,7 +118,7 @@ TEST_P(ModelSequence, PaperCaseFollowsModelStepByStep) {
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperCases, ModelSequence,
-                         ::testing::Values("paper-case-1", "paper-case-2"), test_name);
+                         ::testing::Values("paper-case-1", "paper-case-2"), test::ParamName());
 
 TEST(Determinism, SameScenarioSameBinarySameBytes) {
   for (const std::string name : {"paper-case-1", "node-attack-fig2", "scripted-waste"}) {
@@ -117,9 +132,9 @@ TEST(Determinism, SimulationsSideBySideDoNotInterfere) {
   // Two runs interleaved in one process: the kernel is an object, not a global.
   Scenario a = load_scenario((kRoot / "scenarios" / "paper-case-1.yaml").string());
   Scenario b = load_scenario((kRoot / "scenarios" / "paper-case-2.yaml").string());
-  const auto a1 = testing::run_in_memory(a);
-  const auto b1 = testing::run_in_memory(b);
-  const auto a2 = testing::run_in_memory(a);
+  const auto a1 = test::run_in_memory(a);
+  const auto b1 = test::run_in_memory(b);
+  const auto a2 = test::run_in_memory(a);
   EXPECT_EQ(a1.lines, a2.lines);
   EXPECT_NE(a1.lines, b1.lines);
 }

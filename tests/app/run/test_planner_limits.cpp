@@ -20,10 +20,10 @@ namespace jamsim {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::GameSetup;
+using test::GameSetup;
+using test::make_game;
+using test::make_snapshot;
 using ::testing::HasSubstr;
-using testing::make_game;
-using testing::make_snapshot;
 using Clock = std::chrono::steady_clock;
 
 // A path of n agents, weights 0.05.
@@ -112,7 +112,7 @@ TEST(PlannerLimits, TheBoundCoversWhatEveryDecisionCreates) {
         g.defender = {kappa - 0.5, 1, who == Role::attacker ? 2 : h, 2};
         const Snapshot s = make_snapshot(
             make_game(g, path(4)), who, 0, {1.0, 2.0, 4.0, 8.0}, 0, 0,
-            who == Role::defender ? std::optional(testing::normal(0b101)) : std::nullopt);
+            who == Role::defender ? std::optional(test::normal(0b101)) : std::nullopt);
         const Plan p = RollingHorizonPlanner().plan(s, h);
         EXPECT_LE(static_cast<double>(p.created), tree_size_bound(s)) << kappa << " " << h;
         EXPECT_GE(p.created, p.nodes);

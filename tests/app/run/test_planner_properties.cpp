@@ -7,23 +7,21 @@
 #include <set>
 
 #include "support/random_scenario.hpp"
-#include "support/trace_lines.hpp"
+#include "support/run.hpp"
 
 namespace jamsim {
 namespace {
 
 using nlohmann::json;
-using testing::run_in_memory;
+using test::run_in_memory;
 
-std::vector<int> ints(const json& j) {
-  return j.get<std::vector<int>>();
-}
+using test::ints;
 
 Scenario with_same_timing(Scenario s, std::mt19937& rng) {
   auto game = std::make_shared<GameSpec>(*s.game);
-  const int h = testing::pick(rng, 1, 3);
-  const int period = testing::pick(rng, 1, h);
-  const int offset = testing::pick(rng, 0, 1);
+  const int h = test::pick(rng, 1, 3);
+  const int period = test::pick(rng, 1, h);
+  const int offset = test::pick(rng, 0, 1);
   for (auto& p : game->players) {
     p.horizon = h;
     p.schedule = DecisionSchedule::periodic(period, offset);
@@ -45,8 +43,8 @@ constexpr Step kSteps = 12;
 TEST(PlannerProperties, EnergyNeverExceedsSupply) {
   std::mt19937 rng(1);
   for (int i = 0; i < kScenarios; ++i) {
-    const auto run = run_in_memory(testing::random_scenario(rng, kSteps));
-    for (const json& step : run.of_type("step")) {
+    const auto run = run_in_memory(test::random_scenario(rng, kSteps));
+    for (const json& step : run.of("step")) {
       ASSERT_LE(step["spent_A"].get<double>(), step["supply_A"].get<double>() + 1e-9)
           << "scenario " << i;
       ASSERT_LE(step["spent_D"].get<double>(), step["supply_D"].get<double>() + 1e-9)
@@ -58,7 +56,7 @@ TEST(PlannerProperties, EnergyNeverExceedsSupply) {
 TEST(PlannerProperties, DefenderReplanningEveryStepNeverWastes) {
   std::mt19937 rng(2);
   for (int i = 0; i < kScenarios; ++i) {
-    const auto run = run_in_memory(with_defender_period_one(testing::random_scenario(rng, kSteps)));
+    const auto run = run_in_memory(with_defender_period_one(test::random_scenario(rng, kSteps)));
     EXPECT_EQ(run.summary.wasted_defender, 0.0) << "scenario " << i;
   }
 }
@@ -67,10 +65,10 @@ TEST(PlannerProperties, EqualTimingMakesBothPlansAgreeAndNothingIsWasted) {
   std::mt19937 rng(3);
   int compared = 0;
   for (int i = 0; i < kScenarios; ++i) {
-    const auto run = run_in_memory(with_same_timing(testing::random_scenario(rng, kSteps), rng));
+    const auto run = run_in_memory(with_same_timing(test::random_scenario(rng, kSteps), rng));
     std::map<Step, json> attacker;
     std::map<Step, json> defender;
-    for (const json& d : run.of_type("decision"))
+    for (const json& d : run.of("decision"))
       (d["player"] == "attacker" ? attacker : defender)[d["k"].get<Step>()] = d;
     ASSERT_EQ(attacker.size(), defender.size()) << "scenario " << i;
     for (const auto& [k, a] : attacker) {
@@ -94,10 +92,10 @@ TEST(PlannerProperties, EqualTimingMakesBothPlansAgreeAndNothingIsWasted) {
 TEST(PlannerProperties, CommittedActionsAreAppliedAsCommitted) {
   std::mt19937 rng(4);
   for (int i = 0; i < kScenarios; ++i) {
-    const auto run = run_in_memory(testing::random_scenario(rng, kSteps));
+    const auto run = run_in_memory(test::random_scenario(rng, kSteps));
     std::map<Step, json> steps;
-    for (const json& s : run.of_type("step")) steps[s["k"].get<Step>()] = s;
-    for (const json& d : run.of_type("decision")) {
+    for (const json& s : run.of("step")) steps[s["k"].get<Step>()] = s;
+    for (const json& d : run.of("decision")) {
       const Step first = d["commit"][0].get<Step>();
       const Step last = d["commit"][1].get<Step>();
       for (Step t = first; t <= last && t < kSteps; ++t) {
@@ -118,10 +116,10 @@ TEST(PlannerProperties, DefenderRecoversOnlyNormallyJammedEdgesWhereItDecides) {
   std::mt19937 rng(5);
   int decisions = 0;
   for (int i = 0; i < kScenarios; ++i) {
-    const auto run = run_in_memory(testing::random_scenario(rng, kSteps));
+    const auto run = run_in_memory(test::random_scenario(rng, kSteps));
     std::map<Step, json> steps;
-    for (const json& s : run.of_type("step")) steps[s["k"].get<Step>()] = s;
-    for (const json& d : run.of_type("decision")) {
+    for (const json& s : run.of("step")) steps[s["k"].get<Step>()] = s;
+    for (const json& d : run.of("decision")) {
       if (d["player"] != "defender") continue;
       const Step k = d["k"].get<Step>();
       const auto normal = ints(steps.at(k)["normal"]);
