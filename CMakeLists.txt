@@ -13,6 +13,7 @@ option(JAMSIM_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(JAMSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(JAMSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(JAMSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(JAMSIM_FUZZ "Build the libFuzzer targets of fuzz/ (needs clang++; scripts/fuzz.sh)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
@@ -34,6 +35,17 @@ if(JAMSIM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(JAMSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "JAMSIM_FUZZ=ON needs libFuzzer: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # The libraries are instrumented for coverage and checked by ASan+UBSan; only the targets in
+  # fuzz/ link libFuzzer's main (-fsanitize=fuzzer there).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 include(cmake/JamsimLayers.cmake)
 
 # The layers, bottom up (docs/architecture.md): sim (the kernel) <- agents <- players <- app.
@@ -47,6 +59,9 @@ add_library(jamsim_bench_cases INTERFACE)
 jamsim_expose(jamsim_bench_cases bench HEADERS cases.hpp)
 target_link_libraries(jamsim_bench_cases INTERFACE jamsim_players_core)
 
+if(JAMSIM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 if(JAMSIM_BUILD_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # README's test command: set up, build with warnings as errors, run the whole test suite; under CI
-# (CI=true) or with JAMSIM_SANITIZE=1, also build and run it once more under ASan+UBSan.
+# (CI=true) or with JAMSIM_SANITIZE=1, also build and run it once more under ASan+UBSan; under CI,
+# also run every fuzz target for 60 s (scripts/fuzz.sh), failing on any finding.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 "$top/scripts/setup.sh"
@@ -19,4 +20,8 @@ if [ "${CI:-}" = "true" ] || [ "${JAMSIM_SANITIZE:-0}" = "1" ]; then
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   run_suite build-asan -DJAMSIM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
+fi
+if [ "${CI:-}" = "true" ]; then
+  echo "== fuzz targets, 60 s each (clang + libFuzzer)"
+  "$top/scripts/fuzz.sh" all 60
 fi

@@ -1,0 +1,15 @@
+# libFuzzer targets (JAMSIM_FUZZ=ON, clang only): one per parser of outside input. Each links the
+# smallest library that holds its parser; scripts/fuzz.sh builds and runs them on fuzz/corpus/.
+function(jamsim_fuzz_target name)
+  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  target_link_libraries(fuzz_${name} PRIVATE ${ARGN} jamsim_warnings)
+  target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  set_target_properties(fuzz_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
+endfunction()
+
+jamsim_fuzz_target(scenario jamsim_scenario)
+jamsim_fuzz_target(plan_reply jamsim_scenario)
+jamsim_fuzz_target(state_reply jamsim_cosim)
+jamsim_fuzz_target(peer_endpoint jamsim_cosim)
+jamsim_fuzz_target(trace jamsim_cli)

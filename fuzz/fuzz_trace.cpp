@@ -1,0 +1,83 @@
+// The trace readers: `jamsim trace` (listing and --summary, app/cli/trace_command.cpp) and
+// `analyze --trace` (app/analyze/analyze.cpp's read_trace). Both read files today, so the input
+// goes through a temporary file. This is a thin adapter on purpose: when the typed reader
+// (sim/trace_record.*) lands, read() below is the one place to repoint.
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "app/analyze/analyze.hpp"
+#include "app/cli/commands.hpp"
+
+namespace {
+
+// The scenario the golden trace tests/golden/traces/paper-case-1.trace.jsonl was written for, so
+// seeds from it get past analyze's graph check into the per-event checks.
+constexpr const char* kScenario = R"(name: paper-case-1
+steps: 150
+network: {agents: 3, edges: [[0, 1], [1, 2]], weights: 0.25, x0: [1, 2, 4], link: {model: binary}}
+utility: {a: 1, b: 0}
+attacker: {mode: edge, strategy: rolling-horizon, energy: {kappa: 1.5, rho: 1.5},
+           cost: {normal: 1, strong: 2}, horizon: 3, period: 1}
+defender: {strategy: rolling-horizon, energy: {kappa: 0.5, rho: 0.5}, cost: {recover: 1},
+           horizon: 2, period: 2}
+)";
+
+std::string scratch(const char* suffix) {
+  return (std::filesystem::temp_directory_path() /
+          ("jamsim-fuzz-" + std::to_string(::getpid()) + suffix))
+      .string();
+}
+
+struct Files {
+  std::string scenario = scratch(".yaml");
+  std::string trace = scratch(".trace.jsonl");
+  Files() { std::ofstream(scenario) << kScenario; }
+  ~Files() {
+    std::error_code ec;
+    std::filesystem::remove(scenario, ec);
+    std::filesystem::remove(trace, ec);
+  }
+};
+
+// Every reader of a trace file, each of which must return 0 or 2 (bad input, with a location).
+void read(const Files& files) {
+  std::ostringstream out;
+  std::ostringstream err;
+  jamsim::TraceCommand listing;
+  listing.file = files.trace;
+  listing.player = "attacker";
+  listing.from = 1;
+  const jamsim::TraceCommand summary{files.trace,  {},           std::nullopt,
+                                     std::nullopt, std::nullopt, true};
+  const int statuses[] = {jamsim::trace_command(listing, out, err),
+                          jamsim::trace_command(summary, out, err),
+                          jamsim::analyze_command({files.scenario, files.trace, true}, out, err)};
+  for (const int status : statuses)
+    if (status != jamsim::kExitOk && status != jamsim::kExitBadInput) __builtin_trap();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size > 64 * 1024) return -1;
+  static const Files files;
+  {
+    std::ofstream f(files.trace, std::ios::binary | std::ios::trunc);
+    f.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  }
+  try {
+    read(files);
+  } catch (const nlohmann::json::exception&) {
+    // KNOWN (issue 16 items 6 and 7): a number out of range or a field of the wrong type escapes
+    // the readers as a JSON library exception (exit 1, no location). Being fixed by the typed
+    // reader; remove this catch when read() is repointed at it.
+  }
+  return 0;
+}
