@@ -54,11 +54,12 @@ run_one() {
   (cd "$work" && "$build/fuzz/fuzz_$t" "$work/corpus" "${dict[@]}" "${extra[@]}" -max_total_time="$seconds" \
     -timeout="$(timeout_of "$t")" -rss_limit_mb=2048 -max_len="$(max_len_of "$t")" \
     -artifact_prefix="$found/" -print_final_stats=1 >"$work/log" 2>&1) || status=$?
-  grep -E '^(#[0-9]+.*(DONE|pulse)|stat::number_of_executed_units|stat::peak_rss_mb)' "$work/log" |
-    tail -n 3 | sed "s/^/$t: /"
+  # The last progress line (its cov: and exec figures), in plain or fork mode.
+  { grep -E '^#[0-9]+:? .*cov: ' "$work/log" || true; } | tail -n 1 | sed "s/^/$t: /"
   if [ $status -ne 0 ]; then
     echo "$t: FINDING (status $status), input in $found/; log $work/log:" >&2
-    grep -E '^(==[0-9]+==|SUMMARY|ALARM|artifact_prefix|Test unit written)' "$work/log" | head -n 8 >&2
+    { grep -E '^(==[0-9]+==|SUMMARY|ALARM|artifact_prefix|Test unit written)' "$work/log" || true; } |
+      head -n 8 >&2
   fi
   return $status
 }
