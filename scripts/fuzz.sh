@@ -55,7 +55,7 @@ run_one() {
     -timeout="$(timeout_of "$t")" -rss_limit_mb=2048 -max_len="$(max_len_of "$t")" \
     -artifact_prefix="$found/" -print_final_stats=1 >"$work/log" 2>&1) || status=$?
   # The last progress line (its cov: and exec figures), in plain or fork mode.
-  { grep -E '^#[0-9]+:? .*cov: ' "$work/log" || true; } | tail -n 1 | sed "s/^/$t: /"
+  { grep -E '^#[0-9]+:?[[:space:]].*cov: ' "$work/log" || true; } | tail -n 1 | sed "s/^/$t: /"
   if [ $status -ne 0 ]; then
     echo "$t: FINDING (status $status), input in $found/; log $work/log:" >&2
     { grep -E '^(==[0-9]+==|SUMMARY|ALARM|artifact_prefix|Test unit written)' "$work/log" || true; } |
