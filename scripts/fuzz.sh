@@ -54,6 +54,8 @@ run_one() {
   (cd "$work" && "$build/fuzz/fuzz_$t" "$work/corpus" "${dict[@]}" "${extra[@]}" -max_total_time="$seconds" \
     -timeout="$(timeout_of "$t")" -rss_limit_mb=2048 -max_len="$(max_len_of "$t")" \
     -artifact_prefix="$found/" -print_final_stats=1 >"$work/log" 2>&1) || status=$?
+  # Fork mode carries on past a finding; what it wrote to findings/ decides the status.
+  if [ $status -eq 0 ] && [ -n "$(ls -A "$found")" ]; then status=1; fi
   # The last progress line (its cov: and exec figures), in plain or fork mode.
   { grep -E '^#[0-9]+:?[[:space:]].*cov: ' "$work/log" || true; } | tail -n 1 | sed "s/^/$t: /"
   if [ $status -ne 0 ]; then
