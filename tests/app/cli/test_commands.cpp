@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "app/cli/commands.hpp"
+#include "support/temp_dir.hpp"
 
 namespace jamsim {
 namespace {
@@ -27,27 +28,7 @@ using ::testing::StartsWith;
 const std::string kScenarios = std::string(JAMSIM_SOURCE_DIR) + "/scenarios/";
 const std::string kWaste = kScenarios + "scripted-waste.yaml";
 
-// A fresh directory under the system temp dir, removed at the end of the test.
-class TempDir {
- public:
-  TempDir() {
-    static std::atomic<int> counter{0};
-    const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-    path_ = fs::temp_directory_path() /
-            ("jamsim-test-commands-" + std::to_string(stamp) + "-" + std::to_string(counter++));
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
-};
+using test::TempDir;
 
 std::vector<std::string> read_lines(const std::string& path) {
   std::ifstream in(path);

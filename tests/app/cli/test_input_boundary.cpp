@@ -20,6 +20,7 @@
 
 #include "app/cli/commands.hpp"
 #include "app/text/text.hpp"
+#include "support/temp_dir.hpp"
 
 namespace jamsim {
 namespace {
@@ -30,26 +31,7 @@ using ::testing::HasSubstr;
 
 const std::string kWaste = std::string(JAMSIM_SOURCE_DIR) + "/scenarios/scripted-waste.yaml";
 
-class TempDir {
- public:
-  TempDir() {
-    static std::atomic<int> counter{0};
-    const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-    path_ = fs::temp_directory_path() /
-            ("jamsim-test-boundary-" + std::to_string(stamp) + "-" + std::to_string(counter++));
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
-};
+using test::TempDir;
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

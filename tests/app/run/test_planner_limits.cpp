@@ -15,6 +15,7 @@
 #include "app/cli/commands.hpp"
 #include "players/search/rolling_horizon.hpp"
 #include "support/snapshots.hpp"
+#include "support/temp_dir.hpp"
 
 namespace jamsim {
 namespace {
@@ -123,24 +124,7 @@ TEST(PlannerLimits, TheBoundCoversWhatEveryDecisionCreates) {
 
 // ----- the commands
 
-class TempDir {
- public:
-  TempDir() {
-    path_ = fs::temp_directory_path() /
-            ("jamsim-test-limits-" + std::to_string(Clock::now().time_since_epoch().count()));
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(path_)) names.push_back(e.path().filename());
-    return names;
-  }
-
- private:
-  fs::path path_;
-};
+using test::TempDir;
 
 // A scenario of n agents on a path plus chords (m edges), both players planning.
 std::string scenario(int n, int m, bool agree, const std::string& planner, double kappa = 1) {

@@ -26,6 +26,7 @@
 #include "app/run/simulation.hpp"
 #include "app/scenario/scenario.hpp"
 #include "players/search/rolling_horizon.hpp"
+#include "support/temp_dir.hpp"
 #include "support/trace_lines.hpp"
 
 namespace jamsim {
@@ -39,28 +40,7 @@ using ::testing::Not;
 const std::string kScenarios = std::string(JAMSIM_SOURCE_DIR) + "/scenarios/";
 const std::string kWaste = kScenarios + "scripted-waste.yaml";
 
-class TempDir {
- public:
-  TempDir() {
-    static std::atomic<int> counter{0};
-    const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-    path_ =
-        fs::temp_directory_path() / ("jamsim-test-trace-io-" + std::to_string(stamp) + "-" +
-                                     std::to_string(getpid()) + "-" + std::to_string(counter++));
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  std::string path() const { return path_.string(); }
-
- private:
-  fs::path path_;
-};
+using test::TempDir;
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
