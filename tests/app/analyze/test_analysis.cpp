@@ -16,7 +16,6 @@
 #include "app/cli/commands.hpp"
 #include "app/scenario/scenario.hpp"
 #include "app/trace/recorder.hpp"
-#include "support/temp_dir.hpp"
 #include "support/trace_lines.hpp"
 
 namespace jamsim {
@@ -62,7 +61,27 @@ const Json& implication(const Json& doc, const std::string& id) {
   throw std::runtime_error("no implication " + id);
 }
 
-using test::TempDir;
+class TempDir {
+ public:
+  TempDir() {
+    path_ =
+        fs::temp_directory_path() /
+        ("jamsim-analysis-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+         "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  std::string file(const std::string& name, const std::string& text) const {
+    const fs::path p = path_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  fs::path path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
 
 std::string write_run(const TempDir& dir, const std::string& scenario, const std::string& name) {
   const Scenario s = load_scenario(scenario);

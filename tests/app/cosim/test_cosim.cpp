@@ -32,7 +32,6 @@
 #include "app/scenario/scenario.hpp"
 #include "app/trace/line_writer.hpp"
 #include "players/strategies/external_strategy.hpp"
-#include "support/temp_dir.hpp"
 
 extern char** environ;
 
@@ -93,7 +92,24 @@ PeerProcess test_peer(const std::string& endpoint, const std::string& role,
   return PeerProcess(args);
 }
 
-using test::TempDir;
+class TempDir {
+ public:
+  TempDir() {
+    std::string tmpl = "/tmp/jamsim-cosim-XXXXXX";
+    if (mkdtemp(tmpl.data()) != nullptr) path_ = tmpl;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  std::string unix_endpoint(const std::string& name) const {
+    return "unix:" + (path_ / name).string();
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
 
 // A port nobody listens on right now: the OS picks it, the test frees it for jamsim.
 int free_tcp_port() {
