@@ -288,47 +288,51 @@ Progress Search::advance(const Node& nd, Frame& f, AttackState& a, double lo_a, 
   return defender_choice(nd, f, f.own, mv, a.links, !nd.last, a.first, a.last, lo_a, hi_a, false);
 }
 
+// A node's search: fix the attacker's move if this game does not let it choose, describe the
+// node, then value it: the last stage by passes over its leaves (solve_last), otherwise by
+// driving its attacks one at a time or, near the root, in rounds; then conclude.
 Result Search::solve(const double* x, int depth, double spent_a, double spent_d, Step t, Step end,
                      bool own, double lo, double hi) {
   if (t > end) return {};
   count_node();
-  const JamGame& game = rules_.game;
-  const Role decider = game.deciding();
   if (!rules_.prune || lo < 0.0) lo = -kInf;  // no value is below 0
   if (!rules_.prune) hi = kInf;
-  // The opponent's free move is fixed by a different game when its horizon ends before ours.
-  const Step opponent_end = game.opponent_game_end(t);
-  const bool opponent_elsewhere = own && opponent_end != end;
   Frame& f = frame(depth);
-
   f.attacks.clear();
   f.replies.clear();
   f.reply_child.clear();
   f.own.reset(state_size_);
   f.other.reset(state_size_);
-  bool attacker_chooses = true;
-  if (own) {
-    if (auto known = game.known_move(Role::attacker, t)) {
-      f.fixed = {*known, 0, game.attacker_cost(*known)};
-      attacker_chooses = false;
-    } else if (decider == Role::defender && opponent_elsewhere) {
-      const Result q = solve(x, depth + 1, spent_a, spent_d, t, opponent_end, false, -kInf, kInf);
-      f.fixed = {q.attack, 0, game.attacker_cost(q.attack)};
-      attacker_chooses = false;
-    }
-  }
-  auto next_attack = rules_.by_cost.end();
-  auto push_attack = [&] {
-    create(1);
-    push_attack_state(f.attacks, rules_, *next_attack++);
-  };
+  const Node nd = make_node(x, depth, spent_a, spent_d, t, end, own);
+  const bool attacker_chooses = !fix_attacker_move(nd, f);
+  AttackIter next_attack = rules_.by_cost.end();
   if (attacker_chooses) {
     next_attack = rules_.first_affordable(spent_a, t);
   } else {
     create(1);
     f.attacks.emplace_back(&f.fixed, 0, MoveLinks::of(rules_.spec.link, f.fixed.action));
   }
+  if (nd.last && !nd.opponent_elsewhere())
+    return solve_last(nd, f, attacker_chooses, next_attack, lo, hi);
 
+  MaxSide side(lo, hi, rules_.prune);
+  const bool rounds = depth <= 2 && (attacker_chooses ? rules_.by_cost.end() - next_attack : 1) > 1;
+  const std::optional<Result> cut =
+      rounds ? in_rounds(nd, f, side, next_attack) : one_attack_at_a_time(nd, f, side, next_attack);
+  if (cut) return *cut;
+  return conclude(f, nd, attacker_chooses, side, -kInf,
+                  [&](AttackState& a) -> std::optional<Result> {
+                    a.resolved = false;
+                    drive(nd, f, side, a);
+                    if (a.kind == Bound::at_least) return MaxSide::cut(a.value);
+                    return std::nullopt;
+                  });
+}
+
+// Everything about the node that its helpers read, from the game's rules.
+Search::Node Search::make_node(const double* x, int depth, double spent_a, double spent_d, Step t,
+                               Step end, bool own) const {
+  const JamGame& game = rules_.game;
   Node nd{};
   nd.x = x;
   nd.depth = depth;
@@ -336,7 +340,8 @@ Result Search::solve(const double* x, int depth, double spent_a, double spent_d,
   nd.spent_d = spent_d;
   nd.t = t;
   nd.end = end;
-  nd.opponent_end = opponent_end;
+  // The opponent's free move is fixed by a different game when its horizon ends before ours.
+  nd.opponent_end = game.opponent_game_end(t);
   nd.own = own;
   bool known_defence = false;
   if (own)
@@ -344,105 +349,113 @@ Result Search::solve(const double* x, int depth, double spent_a, double spent_d,
       known_defence = true;
       nd.known_recover = known->recover;
     }
-  nd.defender_elsewhere = decider == Role::attacker && opponent_elsewhere && !known_defence;
+  nd.defender_elsewhere =
+      game.deciding() == Role::attacker && nd.opponent_elsewhere() && !known_defence;
   nd.defender_chooses = !known_defence && !nd.defender_elsewhere;
   nd.defender_rich = game.rich(Role::defender, t, spent_d);
   const double budget_d = rules_.spec.player(Role::defender).energy.supply(t) - spent_d;
   nd.reply_edges = reply_edges_that_fit(budget_d, rules_.spec.cost_recover);
   nd.last = t == end;
+  return nd;
+}
 
-  if (nd.last && !opponent_elsewhere)
-    return solve_last(nd, f, attacker_chooses, next_attack, lo, hi);
+// In the decider's game the attacker's move is fixed when the decider knows it, or, for a
+// defender whose opponent's game ends first, by the attacker's choice in that game. Writes it to
+// f.fixed and returns true then.
+bool Search::fix_attacker_move(const Node& nd, Frame& f) {
+  if (!nd.own) return false;
+  const JamGame& game = rules_.game;
+  if (auto known = game.known_move(Role::attacker, nd.t)) {
+    f.fixed = {*known, 0, game.attacker_cost(*known)};
+    return true;
+  }
+  if (game.deciding() == Role::defender && nd.opponent_elsewhere()) {
+    const Result q = solve(nd.x, nd.depth + 1, nd.spent_a, nd.spent_d, nd.t, nd.opponent_end, false,
+                           -kInf, kInf);
+    f.fixed = {q.attack, 0, game.attacker_cost(q.attack)};
+    return true;
+  }
+  return false;
+}
 
-  // The attacker's side: alpha is the best exact value so far; an attack known to be below
-  // drop_below(alpha) is out of the tied set, one known to reach hi_a cuts the node (V >= hi).
-  const double hi_a = hi < kInf ? cut_above(hi) : kInf;
-  double alpha = -kInf;
-  auto lo_for = [&] {
-    return rules_.prune && alpha > -kInf ? std::max(lo, drop_below(alpha)) : lo;
-  };
-  auto settle = [&](AttackState& a, const Progress& p) {
-    a.resolved = true;
-    a.kind = p.kind;
-    a.value = p.value;
-    a.reply = p.reply;
-    if (p.kind == Bound::exact) alpha = std::max(alpha, p.value);
-  };
-  auto cut = [&](const AttackState& a) {
-    Result r;
-    r.kind = Bound::at_least;
-    r.value = tie_floor(a.value);
-    return r;
-  };
-  // Drives one attack to a resolution, one child at a time.
-  auto drive = [&](AttackState& a) {
-    for (;;) {
-      const Progress p = advance(nd, f, a, lo_for(), hi_a);
-      if (p.resolved) {
-        settle(a, p);
-        return;
+void Search::push_attack(Frame& f, AttackIter& next_attack) {
+  create(1);
+  push_attack_state(f.attacks, rules_, *next_attack++);
+}
+
+// Drives one attack to a resolution, one child at a time.
+void Search::drive(const Node& nd, Frame& f, MaxSide& side, AttackState& a) {
+  for (;;) {
+    const Progress p = advance(nd, f, a, side.floor(), side.cut_at);
+    if (p.resolved) {
+      side.settle(a, p);
+      return;
+    }
+    search_child(nd, p.request);
+  }
+}
+
+// Attacks are listed as they are reached: most nodes are cut after a few of them. Returns the
+// cut, if an attack makes one.
+std::optional<Result> Search::one_attack_at_a_time(const Node& nd, Frame& f, MaxSide& side,
+                                                   AttackIter next_attack) {
+  if (!f.attacks.empty()) {  // the fixed attack
+    drive(nd, f, side, f.attacks.front());
+    if (f.attacks.front().kind == Bound::at_least) return MaxSide::cut(f.attacks.front().value);
+  }
+  while (next_attack != rules_.by_cost.end()) {
+    push_attack(f, next_attack);
+    AttackState& a = f.attacks.back();
+    drive(nd, f, side, a);
+    if (a.kind == Bound::at_least) return MaxSide::cut(a.value);
+  }
+  return std::nullopt;
+}
+
+// The first attack alone sets alpha; then every open attack asks for one child per round, and
+// the round's children are searched together (search_batch). Returns the cut, if an attack
+// makes one.
+std::optional<Result> Search::in_rounds(const Node& nd, Frame& f, MaxSide& side,
+                                        AttackIter next_attack) {
+  while (next_attack != rules_.by_cost.end()) push_attack(f, next_attack);
+  drive(nd, f, side, f.attacks.front());
+  if (f.attacks.front().kind == Bound::at_least) return MaxSide::cut(f.attacks.front().value);
+  for (;;) {
+    if (std::optional<Result> cut = ask_round(nd, f, side)) return cut;
+    if (f.batch.empty()) return std::nullopt;
+    for (const Request& r : f.batch) r.set->children[r.child].batch = 0;
+    search_batch(nd, f.batch);
+  }
+}
+
+// Asks every open attack after the first for its next child, into f.batch: one search per child
+// and round, with the widest window any attack asked for. Returns the cut, if an attack makes one.
+std::optional<Result> Search::ask_round(const Node& nd, Frame& f, MaxSide& side) {
+  f.batch.clear();
+  for (std::size_t i = 1; i < f.attacks.size(); ++i) {
+    AttackState& a = f.attacks[i];
+    if (a.resolved) continue;
+    const Progress p = advance(nd, f, a, side.floor(), side.cut_at);
+    if (p.resolved) {
+      side.settle(a, p);
+      if (a.kind == Bound::at_least) {
+        for (Child& c : f.own.children) c.batch = 0;
+        for (Child& c : f.other.children) c.batch = 0;
+        return MaxSide::cut(a.value);
       }
-      search_child(nd, p.request);
+      continue;
     }
-  };
-
-  const bool rounds = depth <= 2 && (attacker_chooses ? rules_.by_cost.end() - next_attack : 1) > 1;
-  if (!rounds) {
-    // Attacks are listed as they are reached: most nodes are cut after a few of them.
-    if (!attacker_chooses) {
-      drive(f.attacks.front());
-      if (f.attacks.front().kind == Bound::at_least) return cut(f.attacks.front());
-    }
-    while (next_attack != rules_.by_cost.end()) {
-      push_attack();
-      AttackState& a = f.attacks.back();
-      drive(a);
-      if (a.kind == Bound::at_least) return cut(a);
-    }
-  } else {
-    while (next_attack != rules_.by_cost.end()) push_attack();
-    // The first attack alone sets alpha; then every open attack asks for one child per round.
-    drive(f.attacks.front());
-    if (f.attacks.front().kind == Bound::at_least) return cut(f.attacks.front());
-    for (;;) {
-      f.batch.clear();
-      for (std::size_t i = 1; i < f.attacks.size(); ++i) {
-        AttackState& a = f.attacks[i];
-        if (a.resolved) continue;
-        const Progress p = advance(nd, f, a, lo_for(), hi_a);
-        if (p.resolved) {
-          settle(a, p);
-          if (a.kind == Bound::at_least) {
-            for (Child& c : f.own.children) c.batch = 0;
-            for (Child& c : f.other.children) c.batch = 0;
-            return cut(a);
-          }
-          continue;
-        }
-        // One search per child and round, with the widest window any attack asked for.
-        Child& c = p.request.set->children[p.request.child];
-        if (c.batch == 0) {
-          f.batch.push_back(p.request);
-          c.batch = static_cast<std::uint32_t>(f.batch.size());
-        } else {
-          Request& r = f.batch[c.batch - 1];
-          r.low = std::min(r.low, p.request.low);
-          r.high = std::max(r.high, p.request.high);
-        }
-      }
-      if (f.batch.empty()) break;
-      for (const Request& r : f.batch) r.set->children[r.child].batch = 0;
-      search_batch(nd, f.batch);
+    Child& c = p.request.set->children[p.request.child];
+    if (c.batch == 0) {
+      f.batch.push_back(p.request);
+      c.batch = static_cast<std::uint32_t>(f.batch.size());
+    } else {
+      Request& r = f.batch[c.batch - 1];
+      r.low = std::min(r.low, p.request.low);
+      r.high = std::max(r.high, p.request.high);
     }
   }
-
-  return conclude(f, nd, attacker_chooses, lo, alpha, -kInf,
-                  [&](AttackState& a) -> std::optional<Result> {
-                    a.resolved = false;
-                    drive(a);
-                    if (a.kind == Bound::at_least) return cut(a);
-                    return std::nullopt;
-                  });
+  return std::nullopt;
 }
 
 // The tie rules over the exact attacks, ranked in ascending (mask(S), mask(N)) order: the

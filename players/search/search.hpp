@@ -93,6 +93,36 @@ std::size_t choose_reply(std::size_t n, bool rich, const Index& reply, const Val
                          [&](std::size_t j) { return replies[reply(j)].count; });
 }
 
+// The attacker's side of a node, a max node, as its search goes: alpha is the best exact value
+// so far; an attack known to be below drop_below(alpha) is out of the tied set (floor()), one
+// known to reach cut_at cuts the node (V >= hi), which is then worth at least tie_floor of it.
+struct MaxSide {
+  MaxSide(double lo_, double hi, bool prune_)
+      : lo(lo_), cut_at(hi < kInf ? cut_above(hi) : kInf), prune(prune_) {}
+  double lo;  // the window's low end; -inf once V is wanted exactly
+  double cut_at;
+  bool prune;
+  double alpha = -kInf;
+
+  // What an attack must be shown to reach to stay in the running.
+  double floor() const { return prune && alpha > -kInf ? std::max(lo, drop_below(alpha)) : lo; }
+  bool cuts(Bound kind, double value) const { return kind == Bound::exact && value >= cut_at; }
+  static Result cut(double value) {
+    Result r;
+    r.kind = Bound::at_least;
+    r.value = tie_floor(value);
+    return r;
+  }
+  template <class Progressed>
+  void settle(AttackState& a, const Progressed& p) {
+    a.resolved = true;
+    a.kind = p.kind;
+    a.value = p.value;
+    a.reply = p.reply;
+    if (p.kind == Bound::exact) alpha = std::max(alpha, p.value);
+  }
+};
+
 // A child search the node needs, with the window of w it needs decided.
 struct Request {
   ChildSet* set;
@@ -224,6 +254,8 @@ class Search {
     bool defender_rich;
     int reply_edges;  // most edges a reply may recover (JamGame's fits(), in 0..64)
     bool last;        // t == end: children are leaves
+    // The opponent's free move is fixed by its own game, which ends before this one.
+    bool opponent_elsewhere() const { return own && opponent_end != end; }
   };
 
   void count_node() {
@@ -252,11 +284,31 @@ class Search {
                            const MoveLinks& links, bool key_energies, std::uint32_t first,
                            std::uint32_t last, double lo_a, double hi_a, bool other) const;
   Progress advance(const Node& nd, Frame& f, AttackState& a, double lo_a, double hi_a);
-  Result solve_last(const Node& nd, Frame& f, bool attacker_chooses,
-                    std::vector<std::uint32_t>::const_iterator next_attack, double lo, double hi);
+  using AttackIter = std::vector<std::uint32_t>::const_iterator;
+  // A last-stage attack, valued.
+  struct Valued {
+    Bound kind;
+    double value;
+    Mask reply;
+  };
+  Result solve_last(const Node& nd, Frame& f, bool attacker_chooses, AttackIter next_attack,
+                    double lo, double hi);
+  void use_leaves_of(const Node& nd);
+  std::optional<Result> scan_last_attacks(const Node& nd, Frame& f, MaxSide& side,
+                                          AttackIter next_attack, double& top);
+  Valued value_last_attack(const Node& nd, Frame& f, const MoveLinks& links, double floor);
   template <class Revalue>
-  Result conclude(Frame& f, const Node& nd, bool attacker_chooses, double& lo, const double& alpha,
-                  double top, Revalue&& revalue);
+  Result conclude(Frame& f, const Node& nd, bool attacker_chooses, MaxSide& side, double top,
+                  Revalue&& revalue);
+  Node make_node(const double* x, int depth, double spent_a, double spent_d, Step t, Step end,
+                 bool own) const;
+  bool fix_attacker_move(const Node& nd, Frame& f);
+  void push_attack(Frame& f, AttackIter& next_attack);
+  void drive(const Node& nd, Frame& f, MaxSide& side, AttackState& a);
+  std::optional<Result> one_attack_at_a_time(const Node& nd, Frame& f, MaxSide& side,
+                                             AttackIter next_attack);
+  std::optional<Result> in_rounds(const Node& nd, Frame& f, MaxSide& side, AttackIter next_attack);
+  std::optional<Result> ask_round(const Node& nd, Frame& f, MaxSide& side);
   Result choose_attack(Frame& f, bool attacker_chooses, const Node& nd) const;
   void search_child(const Node& nd, const Request& r);
   void search_batch(const Node& nd, std::vector<Request>& batch);
@@ -286,25 +338,26 @@ class Search {
 };
 
 // The end of a node's search, once every attack is settled against the window: a bound when no
-// attack reaches lo, else the exact value. Attacks bounded only against lo, or against a smaller
-// alpha, may still tie with the best: `revalue` settles each against alpha alone (which can
+// attack reaches side.lo, else the exact value. Attacks bounded only against lo, or against a
+// smaller alpha, may still tie with the best: `revalue` settles each against alpha alone (which can
 // raise alpha, so repeat until nothing moves), or returns the cut an attack makes. Then the tie
 // rules choose. `top` is the largest value or bound of the attacks not kept in f.attacks.
 template <class Revalue>
-Result Search::conclude(Frame& f, const Node& nd, bool attacker_chooses, double& lo,
-                        const double& alpha, double top, Revalue&& revalue) {
+Result Search::conclude(Frame& f, const Node& nd, bool attacker_chooses, MaxSide& side, double top,
+                        Revalue&& revalue) {
   for (const AttackState& a : f.attacks) top = std::max(top, a.value);
-  if (top < lo) {
+  if (top < side.lo) {
     Result r;
     r.kind = Bound::at_most;
     r.value = top;
     return r;
   }
-  lo = -kInf;  // V is wanted exactly now
+  side.lo = -kInf;  // V is wanted exactly now
   for (bool again = true; again;) {
     again = false;
     for (AttackState& a : f.attacks) {
-      if (a.kind != Bound::at_most || a.value < drop_below(alpha)) continue;
+      // side.alpha may grow in revalue(), which is why this loops until nothing moves.
+      if (a.kind != Bound::at_most || a.value < drop_below(side.alpha)) continue;
       if (std::optional<Result> cut = revalue(a)) return *cut;
       again = true;
     }
