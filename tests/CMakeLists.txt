@@ -26,6 +26,7 @@ jamsim_test(players/game/test_tie_break.cpp jamsim_players_game)
 # The seeded random scenarios of tests/support build a Scenario (app/scenario).
 jamsim_test(players/game/test_disagreement_bound.cpp jamsim_players_game jamsim_scenario)
 jamsim_test(players/search/test_planner.cpp jamsim_players_search)
+jamsim_test(players/search/test_fast_rules.cpp jamsim_players_search)
 jamsim_test(players/search/test_planner_paper_equations.cpp jamsim_players_search jamsim_scenario)
 jamsim_test(players/search/test_baseline_planner.cpp jamsim_baseline jamsim_bench_cases
             jamsim_scenario)
