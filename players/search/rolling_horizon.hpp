@@ -46,8 +46,8 @@ class RollingHorizonPlanner {
   PlannerOptions options_;
   std::shared_ptr<PlannerThreads> threads_;  // null with one thread
   // Attacker move lists and their search orders from earlier decisions, reused while the
-  // scenario and the budget's key stay the same (building them was over half of a 15-edge
-  // decision).
+  // scenario and the budget's key stay the same: building them dominates a large decision
+  // (docs/performance.md, item 6).
   std::shared_ptr<MoveTables> moves_;
 };
 
