@@ -44,10 +44,6 @@ Search::~Search() {
   if (scratch_->bytes() <= kKeptScratchBytes) spare_scratch.push_back(std::move(scratch_));
 }
 
-double Search::group_index(Mask active) {
-  return scratch_->groups.get(active, [&](Mask a) { return rules_.spec.graph.group_index(a); });
-}
-
 // The same replies appended to f.replies in JamGame::defender_moves' ascending order.
 void Search::list_replies(Frame& f, const MoveLinks& links, int fit) {
   const auto first = static_cast<std::ptrdiff_t>(f.replies.size());
@@ -57,11 +53,6 @@ void Search::list_replies(Frame& f, const MoveLinks& links, int fit) {
     return true;
   });
   std::reverse(f.replies.begin() + first, f.replies.end());
-}
-
-// X[t+1], z and the stage payoff of `active` from x (fast_rules.hpp), c from this thread's cache.
-StagePayoff Search::stage_payoff(const double* x, Mask active, double* next) {
-  return search::stage_payoff(rules_, x, active, next, [&](Mask a) { return group_index(a); });
 }
 
 // Writes the child's state and payoff; returns its z.
@@ -87,13 +78,6 @@ double Search::ceiling(double payoff, double z, const double* x, Step stages) co
       disagreement_ceiling(z, m, rules_.n, static_cast<int>(rules_.d), rules_.most_degree, stages);
   const double pmax = rules_.spec.a * zmax + rules_.spec.b * (n * n - n);
   return (payoff + static_cast<double>(stages) * pmax) * (1.0 + 1e-10);
-}
-
-// A leaf of the last stage is worth its stage payoff (the value of an empty game is 0).
-double Search::leaf_value(const Node& nd, Mask active) {
-  return scratch_->leaves.get(active, [&](Mask a) {
-    return stage_payoff(nd.x, a, scratch_->leaf_state.data()).payoff + 0.0;
-  });
 }
 
 // Searches a child until w < r.low or w > r.high is known, or w itself.

@@ -278,6 +278,8 @@ class Search {
     return scratch_->bytes() + leaves_x_.capacity() * sizeof(double);
   }
   Frame& frame(int depth) { return *scratch_->frames[static_cast<std::size_t>(depth)]; }
+  // The steps marked always_inline were lambdas or code inside their one caller before the
+  // split; inlined, they cost what they did then. Each is defined in the one file that calls it.
   void list_replies(Frame& f, const MoveLinks& links, int fit);
   static void add_reply(Frame& f, Mask r, int count) { f.replies.push_back({r, count}); }
   Progress defender_choice(const Node& nd, Frame& f, ChildSet& set, const AttackerMove& mv,
@@ -293,18 +295,18 @@ class Search {
   };
   Result solve_last(const Node& nd, Frame& f, bool attacker_chooses, AttackIter next_attack,
                     double lo, double hi);
-  void use_leaves_of(const Node& nd);
+  [[gnu::always_inline]] inline void use_leaves_of(const Node& nd);
   std::optional<Result> scan_last_attacks(const Node& nd, Frame& f, MaxSide& side,
                                           AttackIter next_attack, double& top);
   Valued value_last_attack(const Node& nd, Frame& f, const MoveLinks& links, double floor);
   template <class Revalue>
   Result conclude(Frame& f, const Node& nd, bool attacker_chooses, MaxSide& side, double top,
                   Revalue&& revalue);
-  Node make_node(const double* x, int depth, double spent_a, double spent_d, Step t, Step end,
-                 bool own) const;
+  [[gnu::always_inline]] inline Node make_node(const double* x, int depth, double spent_a,
+                                               double spent_d, Step t, Step end, bool own) const;
   bool fix_attacker_move(const Node& nd, Frame& f);
-  void push_attack(Frame& f, AttackIter& next_attack);
-  void drive(const Node& nd, Frame& f, MaxSide& side, AttackState& a);
+  [[gnu::always_inline]] inline void push_attack(Frame& f, AttackIter& next_attack);
+  [[gnu::always_inline]] inline void drive(const Node& nd, Frame& f, MaxSide& side, AttackState& a);
   std::optional<Result> one_attack_at_a_time(const Node& nd, Frame& f, MaxSide& side,
                                              AttackIter next_attack);
   std::optional<Result> in_rounds(const Node& nd, Frame& f, MaxSide& side, AttackIter next_attack);
@@ -314,11 +316,18 @@ class Search {
   void search_batch(const Node& nd, std::vector<Request>& batch);
   void search_serially(const Node& nd, const std::vector<Request>& batch);
   const std::vector<std::uint32_t>& claim_order(const Node& nd, const std::vector<Request>& batch);
-  double compute_stage(const Node& nd, Child& c, double* state);
-  StagePayoff stage_payoff(const double* x, Mask active, double* next);
-  double leaf_value(const Node& nd, Mask active);
-  double ceiling(double payoff, double z, const double* x, Step stages) const;
-  double group_index(Mask active);
+  [[gnu::always_inline]] inline double compute_stage(const Node& nd, Child& c, double* state);
+  // X[t+1], z and the stage payoff of `active` from x (fast_rules.hpp), c from this thread's
+  // cache. Inline, as is group_index(): both are on the path to every leaf.
+  StagePayoff stage_payoff(const double* x, Mask active, double* next) {
+    return search::stage_payoff(rules_, x, active, next, [&](Mask a) { return group_index(a); });
+  }
+  [[gnu::always_inline]] inline double leaf_value(const Node& nd, Mask active);
+  [[gnu::always_inline]] inline double ceiling(double payoff, double z, const double* x,
+                                               Step stages) const;
+  double group_index(Mask active) {
+    return scratch_->groups.get(active, [&](Mask a) { return rules_.spec.graph.group_index(a); });
+  }
 
   Shared& shared_;
   const Tables& rules_;

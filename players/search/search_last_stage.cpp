@@ -39,6 +39,13 @@ Result Search::solve_last(const Node& nd, Frame& f, bool attacker_chooses, Attac
   });
 }
 
+// A leaf of the last stage is worth its stage payoff (the value of an empty game is 0).
+double Search::leaf_value(const Node& nd, Mask active) {
+  return scratch_->leaves.get(active, [&](Mask a) {
+    return stage_payoff(nd.x, a, scratch_->leaf_state.data()).payoff + 0.0;
+  });
+}
+
 // A leaf's value is a function of the node's state and the leaf's active set alone, so the
 // table stays valid while consecutive last-stage nodes have the same state: siblings that differ
 // only in energy.
