@@ -39,6 +39,8 @@ class LinkModel {
   static LinkModel sinr(const SinrParams& params, int edges);
 
   Kind kind() const { return kind_; }
+  // The name scenarios, traces and the protocol use: "binary" or "sinr".
+  friend const char* to_string(Kind kind) { return kind == Kind::sinr ? "sinr" : "binary"; }
   int edges() const { return edges_; }
   bool is_up(int edge, JamLevel level, bool boosted) const;
   // Down at this level without a boost, up with one: what a recovery can fix.

@@ -1,7 +1,7 @@
 # The game, the planners and the strategies (no kernel), and apart from them the player
 # processes. Bottom up: players (roles, energy, schedules, the game's spec, the Strategy
 # interface) <- game (rules, ties) <- search (planners) <- strategies.
-jamsim_library(jamsim_players_core players schedule.cpp)
+jamsim_library(jamsim_players_core players schedule.cpp action_check.cpp)
 target_link_libraries(jamsim_players_core PUBLIC jamsim_agents jamsim_step)
 
 jamsim_library(jamsim_players_game players/game game/jam_game.cpp)
@@ -11,9 +11,13 @@ jamsim_library(jamsim_players_search players/search search/rolling_horizon.cpp)
 target_link_libraries(jamsim_players_search PUBLIC jamsim_players_game Boost::boost
                       Threads::Threads)
 
+# One JSON encoding of states, actions and schedules, for the protocol and the trace alike.
+jamsim_library(jamsim_players_codec players/codec codec/json_codec.cpp)
+target_link_libraries(jamsim_players_codec PUBLIC jamsim_players_core nlohmann_json::nlohmann_json)
+
 jamsim_library(jamsim_players_strategies players/strategies strategies/scripted_strategy.cpp
                strategies/external_strategy.cpp)
-target_link_libraries(jamsim_players_strategies PUBLIC jamsim_players_search
+target_link_libraries(jamsim_players_strategies PUBLIC jamsim_players_search jamsim_players_codec
                       nlohmann_json::nlohmann_json)
 
 # What a custom strategy links: the model and the planners, without the kernel.

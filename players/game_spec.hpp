@@ -15,6 +15,11 @@ namespace jamsim {
 
 enum class AttackMode { edge, node };
 
+// The name scenarios, traces and the protocol use: "edge" or "node".
+inline const char* to_string(AttackMode mode) {
+  return mode == AttackMode::node ? "node" : "edge";
+}
+
 struct PlayerSpec {
   EnergyParams energy;
   DecisionSchedule schedule = DecisionSchedule::never();

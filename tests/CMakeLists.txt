@@ -25,6 +25,8 @@ jamsim_test(agents/test_link_model.cpp jamsim_agents)
 jamsim_test(agents/test_connectivity.cpp jamsim_agents)
 
 jamsim_test(players/test_energy_schedule.cpp jamsim_players_core)
+jamsim_test(players/test_action_check.cpp jamsim_players_core)
+jamsim_test(players/codec/test_json_codec.cpp jamsim_players_codec)
 jamsim_test(players/game/test_tie_break.cpp jamsim_players_game)
 jamsim_test(players/game/test_jam_game.cpp jamsim_players_game)
 jamsim_test(players/game/test_disagreement_bound.cpp jamsim_players_game)

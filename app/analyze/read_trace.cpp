@@ -75,7 +75,7 @@ void read_record(const TraceRecord& r, const Scenario& s, Run& run) {
   if (type == "header") {
     Json edges = Json::array();
     for (const Edge& e : g.graph.edges()) edges.push_back({e.u, e.v});
-    const std::string mode = g.mode == AttackMode::node ? "node" : "edge";
+    const std::string mode = to_string(g.mode);
     if (r.integer("agents") != g.graph.agents() || r.at("edges") != edges ||
         r.string_or("mode", "edge") != mode)
       throw TraceError(where + ": the trace was written for another graph or attack mode than " +

@@ -11,7 +11,7 @@ Json graph_json(const Analysis& a) {
   const GraphFacts& facts = a.context.facts;
   j["scenario"] = a.scenario.name;
   j["scenario_path"] = escape_invalid_utf8(a.scenario.path);
-  j["mode"] = a.context.node_mode() ? "node" : "edge";
+  j["mode"] = to_string(a.context.g.mode);
   j["agents"] = facts.n;
   j["edges"] = facts.m;
   j["edge_connectivity"] = facts.lambda;
@@ -39,7 +39,7 @@ Json parameters_json(const Context& c) {
   Json params;
   params["a"] = g.a;
   params["b"] = g.b;
-  params["link"] = g.link.kind() == LinkModel::Kind::sinr ? "sinr" : "binary";
+  params["link"] = to_string(g.link.kind());
   params["paper_link_semantics"] = c.paper_link;
   params["attacker"] = player_json(c.att);
   params["defender"] = player_json(c.def);
@@ -154,7 +154,7 @@ void write_json_report(const Analysis& a, std::ostream& out) {
   const Context& c = a.context;
   Json j = graph_json(a);
   j["parameters"] = parameters_json(c);
-  j["ratios"] = {{"per", c.node_mode() ? "node" : "edge"},
+  j["ratios"] = {{"per", to_string(c.g.mode)},
                  {"rho_over_beta", c.ratio},
                  {"rho_over_beta_strong", c.ratio_bar},
                  {"floor_rho_over_beta", floor_ratio(c.ratio)},

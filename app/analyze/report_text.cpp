@@ -71,7 +71,7 @@ void write_graph(const Analysis& a, std::ostream& out) {
 }
 
 void write_energy_and_conditions(const Context& c, std::ostream& out) {
-  const char* per = c.node_mode() ? "node" : "edge";
+  const char* per = to_string(c.g.mode);
   out << fmt::format("\nAttacker energy ({} mode, costs per {})\n", per, per);
   out << fmt::format("  {}   (floor {})\n", ratio_text(c, false), floor_ratio(c.ratio));
   out << fmt::format("  {}   (floor {})\n", ratio_text(c, true), floor_ratio(c.ratio_bar));

@@ -3,24 +3,14 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "players/codec/json_codec.hpp"
+
 namespace jamsim {
 namespace {
 
 using Json = nlohmann::ordered_json;
 
-Json state_json(const State& x) {
-  Json out = Json::array();
-  for (Eigen::Index i = 0; i < x.rows(); ++i) {
-    if (x.cols() == 1) {
-      out.push_back(x(i, 0));
-      continue;
-    }
-    Json row = Json::array();
-    for (Eigen::Index c = 0; c < x.cols(); ++c) row.push_back(x(i, c));
-    out.push_back(row);
-  }
-  return out;
-}
+using codec::state_json;
 
 // The link model as the planner uses it: for each edge and jamming level, whether the edge is
 // up without and with a boost (MODEL.md section 2), and for sinr the model's own parameters.
@@ -66,8 +56,8 @@ std::string welcome_line(const Scenario& s, Step steps, const std::string& role,
   j["weights"] = g.graph.weights();
   j["dim"] = s.x0.cols();
   j["x0"] = state_json(s.x0);
-  j["mode"] = g.mode == AttackMode::node ? "node" : "edge";
-  j["link"] = g.link.kind() == LinkModel::Kind::sinr ? "sinr" : "binary";
+  j["mode"] = to_string(g.mode);
+  j["link"] = to_string(g.link.kind());
   add_link_model(j, g.link);
   j["reply_timeout"] = peer.reply_timeout;
   return j.dump();

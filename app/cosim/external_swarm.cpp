@@ -3,6 +3,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "players/codec/json_codec.hpp"
 #include "players/strategies/external_strategy.hpp"
 
 namespace jamsim {
@@ -37,18 +38,8 @@ std::string swarm_step_message(Step k, Mask active, const State& x) {
   Json j;
   j["type"] = "step";
   j["k"] = k;
-  j["active"] = mask_to_list(active);
-  Json rows = Json::array();
-  for (Eigen::Index i = 0; i < x.rows(); ++i) {
-    if (x.cols() == 1) {
-      rows.push_back(x(i, 0));
-      continue;
-    }
-    Json row = Json::array();
-    for (Eigen::Index c = 0; c < x.cols(); ++c) row.push_back(x(i, c));
-    rows.push_back(row);
-  }
-  j["x"] = rows;
+  j["active"] = codec::mask_json(active);
+  j["x"] = codec::state_json(x);
   return j.dump();
 }
 

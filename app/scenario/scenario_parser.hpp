@@ -16,6 +16,7 @@
 #include "app/scenario/endpoint.hpp"
 #include "app/scenario/scenario.hpp"
 #include "app/scenario/yaml_reader.hpp"
+#include "players/action_check.hpp"
 
 namespace jamsim::scenario_detail {
 
@@ -103,8 +104,9 @@ class ScenarioParser {
                                                     const PlayerSpec& ps) const;
   ScriptEntry parse_script_entry(Role role, const Val& item,
                                  std::map<Step, std::string>& by_step) const;
-  std::vector<int> read_set(const Fields& ef, const char* key, bool nodes, Mask other,
-                            const char* other_key) const;
+  std::vector<int> read_set(const Fields& ef, const char* key, bool nodes) const;
+  [[noreturn]] void fail_action_sets(const ActionProblem& problem, const Fields& ef,
+                                     const Val& item, bool nodes) const;
   void check_script_applied(Role role, const std::vector<ScriptEntry>& entries,
                             const PlayerSpec& ps) const;
   std::vector<std::pair<Step, Action>> affordable_script(Role role,

@@ -103,9 +103,8 @@ ScriptEntry ScenarioParser::parse_script_entry(Role role, const Val& item,
 
   Action act;
   if (attacker) {
-    const std::vector<int> normal = read_set(ef, "normal", node_mode, 0, "");
-    const std::vector<int> strong =
-        read_set(ef, "strong", node_mode, list_to_mask(normal), "normal");
+    const std::vector<int> normal = read_set(ef, "normal", node_mode);
+    const std::vector<int> strong = read_set(ef, "strong", node_mode);
     if (node_mode) {
       act = spec_.node_attack(list_to_mask(normal), list_to_mask(strong));
     } else {
@@ -113,14 +112,31 @@ ScriptEntry ScenarioParser::parse_script_entry(Role role, const Val& item,
       act.strong = list_to_mask(strong);
     }
   } else {
-    act.recover = list_to_mask(read_set(ef, "recover", false, 0, ""));
+    act.recover = list_to_mask(read_set(ef, "recover", false));
   }
+  if (const auto problem = check_action_sets(spec_, role, act))
+    fail_action_sets(*problem, ef, item, node_mode);
   return ScriptEntry{k, act, item, k_val};
 }
 
+// What check_action_sets found, at the line that says it. The keys and the references have
+// already kept roles apart and indices in range, so an overlap is what remains: it is named at
+// the first strong member (in the file's order) that is also normal.
+void ScenarioParser::fail_action_sets(const ActionProblem& problem, const Fields& ef,
+                                      const Val& item, bool nodes) const {
+  if (problem.kind == ActionProblem::Kind::not_disjoint)
+    if (const auto x = ef.get("strong"))
+      for (const Val& mv : r_.items(*x)) {
+        const int id = nodes ? agent_ref(mv) : edge_ref(mv);
+        if ((problem.which & bit(id)) == 0) continue;
+        const std::string what = nodes ? agent_label(id) : "edge " + std::to_string(id);
+        r_.fail(mv, what + " is also in normal (normal and strong must be disjoint)");
+      }
+  r_.fail(item, "not an action this player may take");
+}
+
 // A list of edges (or agents, in node mode), each at most once.
-std::vector<int> ScenarioParser::read_set(const Fields& ef, const char* key, bool nodes, Mask other,
-                                          const char* other_key) const {
+std::vector<int> ScenarioParser::read_set(const Fields& ef, const char* key, bool nodes) const {
   std::vector<int> list;
   const auto x = ef.get(key);
   if (!x) return list;
@@ -130,8 +146,6 @@ std::vector<int> ScenarioParser::read_set(const Fields& ef, const char* key, boo
     const std::string what = nodes ? agent_label(id) : "edge " + std::to_string(id);
     if (std::find(list.begin(), list.end(), id) != list.end())
       r_.fail(mv, what + " is listed twice");
-    if ((other & bit(id)) != 0)
-      r_.fail(mv, what + " is also in " + other_key + " (normal and strong must be disjoint)");
     list.push_back(id);
   }
   return list;
@@ -165,13 +179,13 @@ std::vector<std::pair<Step, Action>> ScenarioParser::affordable_script(
   double spent = 0.0;
   std::vector<std::pair<Step, Action>> script;
   for (const ScriptEntry& se : entries) {
-    const double cost = spec_.cost(role, se.action);
-    if (!ps.energy.affordable(spent, se.k, cost))
+    if (const auto problem = check_affordable(ps.energy, spec_.cost(role, se.action), spent, se.k))
       r_.fail(se.entry, "unaffordable at step " + format_number(se.k) + ": it costs " +
-                            format_number(cost) + ", the script has spent " + format_number(spent) +
+                            format_number(problem->cost) + ", the script has spent " +
+                            format_number(problem->spent) +
                             " before it, and the supply is kappa + rho*k = " +
-                            format_number(ps.energy.supply(se.k)));
-    spent += cost;
+                            format_number(problem->supply));
+    spent += spec_.cost(role, se.action);
     script.emplace_back(se.k, se.action);
   }
   return script;

@@ -9,62 +9,16 @@
 #include "agents/clustering.hpp"
 #include "app/text/text.hpp"
 #include "app/version.hpp"
+#include "players/codec/json_codec.hpp"
 
 namespace jamsim {
 namespace {
 
 using Json = nlohmann::ordered_json;
 
-Json edge_list(Mask m) {
-  return Json(mask_to_list(m));
-}
-
-Json state_json(const State& x) {
-  Json out = Json::array();
-  for (Eigen::Index i = 0; i < x.rows(); ++i) {
-    if (x.cols() == 1) {
-      out.push_back(x(i, 0));
-    } else {
-      Json row = Json::array();
-      for (Eigen::Index c = 0; c < x.cols(); ++c) row.push_back(x(i, c));
-      out.push_back(row);
-    }
-  }
-  return out;
-}
-
-Json action_json(Role who, Step k, const Action& a, AttackMode mode) {
-  Json j;
-  j["k"] = k;
-  if (who == Role::attacker) {
-    j["normal"] = edge_list(a.normal);
-    j["strong"] = edge_list(a.strong);
-    if (mode == AttackMode::node) {
-      j["normal_nodes"] = edge_list(a.normal_nodes);
-      j["strong_nodes"] = edge_list(a.strong_nodes);
-    }
-  } else {
-    j["recover"] = edge_list(a.recover);
-  }
-  return j;
-}
-
-Json schedule_json(const DecisionSchedule& s) {
-  Json j;
-  switch (s.kind()) {
-    case DecisionSchedule::Kind::periodic:
-      j["period"] = s.period();
-      j["offset"] = s.offset();
-      break;
-    case DecisionSchedule::Kind::explicit_steps:
-      j["steps"] = s.steps();
-      break;
-    case DecisionSchedule::Kind::never:
-      j["never"] = true;
-      break;
-  }
-  return j;
-}
+using codec::action_json;
+using codec::schedule_json;
+using codec::state_json;
 
 std::string csv_list(Mask m) {
   std::string out;
@@ -137,8 +91,8 @@ void Recorder::write_header() {
   for (const Edge& e : g.graph.edges()) j["edges"].push_back({e.u, e.v});
   j["dim"] = scenario_.x0.cols();
   j["x0"] = state_json(scenario_.x0);  // X[0]: step records carry X[k+1] only
-  j["mode"] = g.mode == AttackMode::node ? "node" : "edge";
-  j["link"] = g.link.kind() == LinkModel::Kind::sinr ? "sinr" : "binary";
+  j["mode"] = to_string(g.mode);
+  j["link"] = to_string(g.link.kind());
   for (const Role r : {Role::attacker, Role::defender}) {
     Json p;
     p["strategy"] = to_string(scenario_.player(r).strategy);
@@ -251,14 +205,14 @@ void Recorder::write_step(Step k) {
   Json j;
   j["type"] = "step";
   j["k"] = k;
-  j["normal"] = edge_list(current_.attack.normal);
-  j["strong"] = edge_list(current_.attack.strong);
+  j["normal"] = codec::mask_json(current_.attack.normal);
+  j["strong"] = codec::mask_json(current_.attack.strong);
   if (mode == AttackMode::node) {
-    j["normal_nodes"] = edge_list(current_.attack.normal_nodes);
-    j["strong_nodes"] = edge_list(current_.attack.strong_nodes);
+    j["normal_nodes"] = codec::mask_json(current_.attack.normal_nodes);
+    j["strong_nodes"] = codec::mask_json(current_.attack.strong_nodes);
   }
-  j["recover"] = edge_list(current_.defence.recover);
-  j["active"] = edge_list(current_.active);
+  j["recover"] = codec::mask_json(current_.defence.recover);
+  j["active"] = codec::mask_json(current_.active);
   j["x"] = state_json(x_);
   j["z"] = current_.z;
   j["c"] = current_.c;

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "players/action_check.hpp"
+
 namespace jamsim {
 
 PlayerProcess::PlayerProcess(Role role, std::shared_ptr<const GameSpec> spec, State x0,
@@ -78,24 +80,15 @@ void PlayerProcess::check_plan(const Plan& plan, Step k, std::size_t steps) cons
                            std::to_string(plan.actions.size()) + " actions for " +
                            std::to_string(steps) + " committed steps");
   double spent = account_.spent();
-  const Mask edges = game().graph.all_edges();
-  const Mask nodes = low_bits(game().graph.agents());
   for (std::size_t i = 0; i < steps; ++i) {
     const Action& a = plan.actions[i];
     const Step t = k + static_cast<Step>(i);
-    const bool attacker = role_ == Role::attacker;
-    const bool bad_sets = attacker ? ((a.normal | a.strong) & ~edges) != 0 ||
-                                         (a.normal & a.strong) != 0 || a.recover != 0 ||
-                                         ((a.normal_nodes | a.strong_nodes) & ~nodes) != 0
-                                   : (a.recover & ~edges) != 0 || (a.normal | a.strong) != 0;
-    if (bad_sets)
-      throw std::logic_error(std::string(strategy_->name()) +
-                             " planned an invalid action for step " + std::to_string(t));
-    const double cost = game().cost(role_, a);
-    if (!game().player(role_).energy.affordable(spent, t, cost))
-      throw std::logic_error(std::string(strategy_->name()) +
-                             " planned an unaffordable action for step " + std::to_string(t));
-    spent += cost;
+    if (const auto problem = check_action(game(), role_, a, spent, t))
+      throw std::logic_error(
+          std::string(strategy_->name()) + " planned an " +
+          (problem->kind == ActionProblem::Kind::unaffordable ? "unaffordable" : "invalid") +
+          " action for step " + std::to_string(t));
+    spent += game().cost(role_, a);
   }
 }
 

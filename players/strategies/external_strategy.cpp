@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "players/action_check.hpp"
+#include "players/codec/json_codec.hpp"
 #include "players/search/rolling_horizon.hpp"
 
 namespace jamsim {
@@ -21,56 +23,9 @@ std::string num(double v) {
   return buf;
 }
 
-Json index_list(Mask m) {
-  return Json(mask_to_list(m));
-}
-
-Json action_json(Role who, Step k, const Action& a, AttackMode mode) {
-  Json j;
-  j["k"] = k;
-  if (who == Role::attacker) {
-    j["normal"] = index_list(a.normal);
-    j["strong"] = index_list(a.strong);
-    if (mode == AttackMode::node) {
-      j["normal_nodes"] = index_list(a.normal_nodes);
-      j["strong_nodes"] = index_list(a.strong_nodes);
-    }
-  } else {
-    j["recover"] = index_list(a.recover);
-  }
-  return j;
-}
-
-Json state_json(const State& x) {
-  Json out = Json::array();
-  for (Eigen::Index i = 0; i < x.rows(); ++i) {
-    if (x.cols() == 1) {
-      out.push_back(x(i, 0));
-      continue;
-    }
-    Json row = Json::array();
-    for (Eigen::Index c = 0; c < x.cols(); ++c) row.push_back(x(i, c));
-    out.push_back(row);
-  }
-  return out;
-}
-
-Json schedule_json(const DecisionSchedule& s) {
-  Json j = Json::object();
-  switch (s.kind()) {
-    case DecisionSchedule::Kind::periodic:
-      j["period"] = s.period();
-      j["offset"] = s.offset();
-      break;
-    case DecisionSchedule::Kind::explicit_steps:
-      j["steps"] = s.steps();
-      break;
-    case DecisionSchedule::Kind::never:
-      j["never"] = true;
-      break;
-  }
-  return j;
-}
+using codec::action_json;
+using codec::schedule_json;
+using codec::state_json;
 
 std::string describe(const Json& j) {
   switch (j.type()) {
@@ -154,6 +109,27 @@ class ReplyReader {
   std::string peer_;
 };
 
+// What check_action found in a parsed action, at its JSON path. The reader has already kept
+// indices in range and roles apart, so only overlaps and the budget remain to be said.
+[[noreturn]] void fail_action(const ReplyReader& r, const std::string& path, const ActionProblem& p,
+                              Role who, Step t) {
+  switch (p.kind) {
+    case ActionProblem::Kind::not_disjoint: {
+      const std::string what = p.nodes ? "node" : "edge";
+      const std::string sk = p.nodes ? "strong_nodes" : "strong";
+      const std::string nk = p.nodes ? "normal_nodes" : "normal";
+      r.fail(path + "." + sk, what + " " + std::to_string(p.first) + " is also in " + nk +
+                                  " (normal and strong must be disjoint)");
+    }
+    case ActionProblem::Kind::unaffordable:
+      r.fail(path, "unaffordable at step " + std::to_string(t) + ": it costs " + num(p.cost) +
+                       ", the " + to_string(who) + " has spent " + num(p.spent) +
+                       " before it, and the supply is kappa + rho*k = " + num(p.supply));
+    default:
+      r.fail(path, "not an action the " + std::string(to_string(who)) + " may take");
+  }
+}
+
 // Printable ASCII kept, any other byte as \xNN, a backslash as \\ when `escape_backslash`; at
 // most `max` bytes, then "...".
 std::string ascii_only(const std::string& text, std::size_t max, bool escape_backslash) {
@@ -197,7 +173,7 @@ std::string decide_message(const Snapshot& s, int steps) {
   j["window"] = {s.k, s.k + g.player(s.who).horizon - 1};
   j["commit"] = {s.k, s.k + steps - 1};
   j["x"] = state_json(s.x);
-  j["mode"] = g.mode == AttackMode::node ? "node" : "edge";
+  j["mode"] = to_string(g.mode);
   j["utility"] = {{"a", g.a}, {"b", g.b}};
   Json players = Json::object();
   for (const Role r : {Role::attacker, Role::defender}) {
@@ -270,7 +246,6 @@ std::optional<Plan> parse_plan_reply(const std::string& line, const Snapshot& s,
   const bool node_mode = attacker && g.mode == AttackMode::node;
   const int m = g.graph.edge_count();
   const int n = g.graph.agents();
-  const EnergyParams& energy = g.player(s.who).energy;
   double spent = s.spent[static_cast<std::size_t>(index(s.who))];
   Plan plan;
   plan.actions.reserve(actions.size());
@@ -314,11 +289,6 @@ std::optional<Plan> parse_plan_reply(const std::string& line, const Snapshot& s,
       const char* what = node_mode ? "node" : "edge";
       const Mask normal = set(nk, count, what);
       const Mask strong = set(sk, count, what);
-      if ((normal & strong) != 0) {
-        const int both = mask_to_list(normal & strong).front();
-        r.fail(path + "." + sk, std::string(what) + " " + std::to_string(both) + " is also in " +
-                                    nk + " (normal and strong must be disjoint)");
-      }
       if (node_mode) {
         act = g.node_attack(normal, strong);
       } else {
@@ -328,12 +298,9 @@ std::optional<Plan> parse_plan_reply(const std::string& line, const Snapshot& s,
     } else {
       act.recover = set("recover", m, "edge");
     }
-    const double cost = g.cost(s.who, act);
-    if (!energy.affordable(spent, t, cost))
-      r.fail(path, "unaffordable at step " + std::to_string(t) + ": it costs " + num(cost) +
-                       ", the " + to_string(s.who) + " has spent " + num(spent) +
-                       " before it, and the supply is kappa + rho*k = " + num(energy.supply(t)));
-    spent += cost;
+    if (const auto problem = check_action(g, s.who, act, spent, t))
+      fail_action(r, path, *problem, s.who, t);
+    spent += g.cost(s.who, act);
     plan.actions.push_back(act);
   }
   return plan;
