@@ -5,6 +5,7 @@ add_library(jamsim_version INTERFACE)
 target_include_directories(jamsim_version INTERFACE $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
 
 jamsim_library(jamsim_errors app/errors)
+target_link_libraries(jamsim_errors INTERFACE jamsim_players_core)
 
 jamsim_library(jamsim_text app/text)
 

@@ -48,6 +48,7 @@ jamsim_test(app/analyze/test_analysis.cpp jamsim_analyze jamsim_cli)
 jamsim_test(app/analyze/test_implications.cpp jamsim_analyze)
 jamsim_test(app/analyze/test_trace_checks.cpp jamsim_analyze)
 jamsim_test(app/cli/test_commands.cpp jamsim_cli)
+jamsim_test(app/cli/test_error_kinds.cpp jamsim_cli)
 jamsim_test(app/cli/test_input_boundary.cpp jamsim_cli jamsim_version)
 
 # A test file not listed above still builds and runs (against the whole application), so a new

@@ -37,7 +37,7 @@ int analyze(const AnalyzeCommand& cmd, std::ostream& out, std::ostream& err) {
     s = load_scenario(cmd.scenario);
   } catch (const InputError& e) {
     err << e.what() << "\n";
-    return kExitBadInput;
+    return exit_status(e);
   }
   const Context ctx = paper_context(s);
   Analysis a{s, ctx, evaluate_catalogue(ctx), std::nullopt, {}, {}};

@@ -12,11 +12,11 @@
 #include <cstdio>
 #include <memory>
 
+#include "app/errors/exit_status.hpp"
 #include "app/errors/input_error.hpp"
 #include "app/run/simulation.hpp"
 #include "app/run/staged_file.hpp"
 #include "players/search/rolling_horizon.hpp"
-#include "players/strategies/peer_channel.hpp"
 
 namespace jamsim {
 namespace {
@@ -117,10 +117,10 @@ int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err) {
     check_runnable(scenario, steps);
   } catch (const InputError& e) {
     err << e.what() << "\n";
-    return kExitBadInput;
+    return exit_status(e);
   } catch (const UnsupportedError& e) {
     err << cmd.scenario << ": " << e.what() << "\n";
-    return kExitBadInput;
+    return exit_status(e);
   }
   // Log messages go to the error stream handed in, so tests capture them like a terminal would.
   auto log = std::make_shared<spdlog::logger>(
@@ -188,14 +188,15 @@ int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err) {
       staged_series.discard();
       staged_trace.discard();
       err << cmd.scenario << ": " << e.key() << ": " << e.what() << " (nothing written)\n";
-      return kExitBadInput;
+      return exit_status(ErrorKind::bad_input);
     }
     err << cmd.scenario << ": " << e.key() << ": " << e.what() << "\n";
-    status = kExitRunFailed;
-  } catch (const PeerError& e) {
-    // A peer's bad or missing reply is a failure from outside jamsim, not an internal fault.
+    status = exit_status(e);
+  } catch (const Error& e) {
+    // A peer's bad or missing reply (PeerError) is a failure from outside jamsim, not an internal
+    // fault: its kind says so.
     err << cmd.scenario << ": " << e.what() << "\n";
-    status = kExitRunFailed;
+    status = exit_status(e);
   } catch (const std::exception& e) {
     err << cmd.scenario << ": internal error: " << e.what() << "\n";
     status = kExitInternal;
@@ -242,10 +243,11 @@ int validate_command(const std::string& path, std::ostream& out, std::ostream& e
     return kExitOk;
   } catch (const InputError& e) {
     err << e.what() << "\n";
+    return exit_status(e);
   } catch (const UnsupportedError& e) {
     err << path << ": " << e.what() << "\n";
+    return exit_status(e);
   }
-  return kExitBadInput;
 }
 
 }  // namespace jamsim

@@ -108,6 +108,10 @@ int main(int argc, char** argv) {
       return printed(jamsim::trace_command(trace, std::cout, std::cerr));
     }
     if (*analyze_cmd) return printed(jamsim::analyze_command(analyze, std::cout, std::cerr));
+  } catch (const jamsim::Error& e) {
+    // An error a command did not report itself still gets the status its kind maps to.
+    std::cerr << "jamsim: " << e.what() << "\n";
+    return jamsim::exit_status(e);
   } catch (const std::exception& e) {
     std::cerr << "jamsim: internal error: " << e.what() << "\n";
     return jamsim::kExitInternal;

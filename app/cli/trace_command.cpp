@@ -104,7 +104,7 @@ int trace_command(const TraceCommand& cmd, std::ostream& out, std::ostream& err)
     for (const std::string& w : reader.warnings()) err << w << "\n";
   } catch (const TraceInputError& e) {
     err << e.what() << "\n";
-    return kExitBadInput;
+    return exit_status(e);
   }
   if (cmd.summary) gathered.print(out);
   return kExitOk;

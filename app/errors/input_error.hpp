@@ -2,16 +2,17 @@
 // the command line prints what() and exits with status 2 before anything is written.
 #pragma once
 
-#include <stdexcept>
 #include <string>
+
+#include "players/error.hpp"
 
 namespace jamsim {
 
-class InputError : public std::runtime_error {
+class InputError : public Error {
  public:
   // line and column are 1-based; 0 means unknown (the file as a whole).
   InputError(std::string file, int line, int column, std::string key, std::string message)
-      : std::runtime_error(format(file, line, column, key, message)),
+      : Error(format(file, line, column, key, message), ErrorKind::bad_input),
         file_(std::move(file)),
         line_(line),
         column_(column),

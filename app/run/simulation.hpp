@@ -13,14 +13,15 @@
 #include "app/scenario/scenario.hpp"
 #include "app/trace/line_writer.hpp"
 #include "app/trace/recorder.hpp"
+#include "players/error.hpp"
 
 namespace jamsim {
 
 // A part of a scenario that jamsim does not run yet, or cannot run as configured; the command
 // line reports it like bad input (exit status 2).
-class UnsupportedError : public std::runtime_error {
+class UnsupportedError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit UnsupportedError(const std::string& what) : Error(what, ErrorKind::bad_input) {}
 };
 
 struct RunOptions {

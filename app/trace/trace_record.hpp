@@ -13,12 +13,14 @@
 #include <string_view>
 #include <vector>
 
+#include "players/error.hpp"
+
 namespace jamsim {
 
 // Bad trace input: what() is "FILE:LINE: FIELD: message" (LINE and FIELD when known).
-class TraceInputError : public std::runtime_error {
+class TraceInputError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit TraceInputError(const std::string& what) : Error(what, ErrorKind::bad_input) {}
 };
 
 // A line longer than this is refused: it bounds the memory a read takes (a line made only of

@@ -8,16 +8,17 @@
 #include <string>
 #include <utility>
 
+#include "players/error.hpp"
 #include "players/game/jam_game.hpp"
 #include "players/search/planner_options.hpp"
 
 namespace jamsim {
 
 // A decision refused by planner.node_limit or planner.memory_limit; key() names which.
-class PlannerLimitError : public std::runtime_error {
+class PlannerLimitError : public Error {
  public:
   explicit PlannerLimitError(const std::string& what, std::string key = "planner.node_limit")
-      : std::runtime_error(what), key_(std::move(key)) {}
+      : Error(what, ErrorKind::run_failed), key_(std::move(key)) {}
   const std::string& key() const { return key_; }
 
  private:

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "players/error.hpp"
+
 namespace jamsim {
 
 // The version of docs/protocol.md that this jamsim speaks; a peer's hello must name it or an
@@ -17,9 +19,10 @@ inline constexpr int kOldestProtocolVersion = 1;
 
 // A peer broke the protocol, went silent past its deadline, or went away. The message names the
 // peer ("attacker peer: ...") and, for a bad message, the field.
-class PeerError : public std::runtime_error {
+class PeerError : public Error {
  public:
-  PeerError(const std::string& message, bool fatal) : std::runtime_error(message), fatal_(fatal) {}
+  PeerError(const std::string& message, bool fatal)
+      : Error(message, ErrorKind::run_failed), fatal_(fatal) {}
   // The stream can no longer be trusted (closed, broken framing, broken hello), so the link is
   // dropped; a bad but complete message leaves the stream in step and the link open.
   bool fatal() const { return fatal_; }
