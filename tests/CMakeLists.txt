@@ -36,6 +36,7 @@ jamsim_test(players/process/test_player_process.cpp jamsim_run)
 
 jamsim_test(app/scenario/test_scenario_loader.cpp jamsim_scenario)
 jamsim_test(app/scenario/test_scenario_errors.cpp jamsim_scenario)
+jamsim_test(app/scenario/test_strategy_names.cpp jamsim_scenario)
 jamsim_test(app/scenario/test_yaml_reader.cpp jamsim_scenario)
 jamsim_test(app/cosim/test_cosim.cpp jamsim_cli)
 jamsim_test(app/trace/test_trace_io.cpp jamsim_cli jamsim_version)

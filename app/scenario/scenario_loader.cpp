@@ -33,23 +33,10 @@
 #include "app/scenario/peer_token.hpp"
 #include "app/scenario/scenario.hpp"
 #include "app/scenario/scenario_parser.hpp"
+#include "app/scenario/strategy_names.hpp"
 #include "app/scenario/yaml_reader.hpp"
 
 namespace jamsim {
-
-const char* to_string(StrategyKind kind) {
-  switch (kind) {
-    case StrategyKind::none:
-      return "none";
-    case StrategyKind::scripted:
-      return "scripted";
-    case StrategyKind::rolling_horizon:
-      return "rolling-horizon";
-    case StrategyKind::external:
-      return "external";
-  }
-  return "?";
-}
 
 const char* to_string(ExternalPeerConfig::Fallback fallback) {
   return fallback == ExternalPeerConfig::Fallback::rolling_horizon ? "rolling-horizon" : "none";
@@ -206,12 +193,8 @@ PlayerConfig ScenarioParser::parse_player(Role role, const Val& v) {
     if (const auto mode = pf.get("mode")) parse_mode(*mode);
 
   const Val strategy_val = pf.require("strategy");
-  const std::string strategy =
-      r_.word(strategy_val, {"rolling-horizon", "scripted", "none", "external"});
-  config.strategy = strategy == "rolling-horizon" ? StrategyKind::rolling_horizon
-                    : strategy == "scripted"      ? StrategyKind::scripted
-                    : strategy == "external"      ? StrategyKind::external
-                                                  : StrategyKind::none;
+  const std::string strategy = r_.word(strategy_val, strategy_words());
+  config.strategy = strategy_kind(strategy).value_or(StrategyKind::none);
   parse_energy_and_cost(role, pf, config.strategy == StrategyKind::none, ps);
 
   // External peer keys: only strategy external takes them.
