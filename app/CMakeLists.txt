@@ -5,12 +5,13 @@ add_library(jamsim_version INTERFACE)
 target_include_directories(jamsim_version INTERFACE $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
 
 jamsim_library(jamsim_errors app/errors)
+target_link_libraries(jamsim_errors INTERFACE jamsim_players_core)
 
 jamsim_library(jamsim_text app/text)
 
 jamsim_library(jamsim_scenario app/scenario scenario/yaml_reader.cpp scenario/scenario_loader.cpp
                scenario/scenario_network.cpp scenario/scenario_script.cpp
-               scenario/endpoint.cpp scenario/peer_token.cpp)
+               scenario/endpoint.cpp scenario/peer_token.cpp scenario/strategy_names.cpp)
 target_link_libraries(jamsim_scenario PUBLIC jamsim_players jamsim_errors jamsim_text
                       PRIVATE yaml-cpp)
 

@@ -39,6 +39,7 @@ jamsim_test(players/process/test_player_process.cpp jamsim_run)
 
 jamsim_test(app/scenario/test_scenario_loader.cpp jamsim_scenario)
 jamsim_test(app/scenario/test_scenario_errors.cpp jamsim_scenario)
+jamsim_test(app/scenario/test_strategy_names.cpp jamsim_scenario)
 jamsim_test(app/scenario/test_yaml_reader.cpp jamsim_scenario)
 jamsim_test(app/cosim/test_cosim.cpp jamsim_cli)
 jamsim_test(app/trace/test_trace_io.cpp jamsim_cli jamsim_version)
@@ -51,6 +52,7 @@ jamsim_test(app/analyze/test_analysis.cpp jamsim_analyze jamsim_cli)
 jamsim_test(app/analyze/test_implications.cpp jamsim_analyze)
 jamsim_test(app/analyze/test_trace_checks.cpp jamsim_analyze)
 jamsim_test(app/cli/test_commands.cpp jamsim_cli)
+jamsim_test(app/cli/test_error_kinds.cpp jamsim_cli)
 jamsim_test(app/cli/test_input_boundary.cpp jamsim_cli jamsim_version)
 
 # A test file not listed above still builds and runs (against the whole application), so a new
