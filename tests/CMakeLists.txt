@@ -69,8 +69,15 @@ endforeach()
 add_subdirectory(layering)
 
 # The installed package builds a custom strategy in a project of its own.
+# Under the sanitizers the installed libraries need the same flags in the scratch project.
+set(JAMSIM_SCRATCH_FLAGS)
+if(JAMSIM_SANITIZE)
+  set(JAMSIM_SCRATCH_FLAGS "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined"
+                           "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined")
+endif()
 add_test(NAME Install.ScratchProjectBuildsAStrategyAgainstTheInstalledPackage
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
+                 ${JAMSIM_SCRATCH_FLAGS})
 set_tests_properties(Install.ScratchProjectBuildsAStrategyAgainstTheInstalledPackage
                      PROPERTIES TIMEOUT 300)
 

@@ -59,16 +59,16 @@ struct RandomGame {
 
 // Attacker energy is kept small, so that JamGame's move list stays short on 20 edges.
 RandomGame random_game(std::mt19937& rng, int n, int max_edges, Eigen::Index dims) {
-  testing::GameSetup setup;
+  test::GameSetup setup;
   setup.attacker = {0.5, 0.5, 1, 1};
   setup.defender = {uniform(rng, 0.0, 4.0), uniform(rng, 0.0, 3.0), 2, 1};
   setup.a = uniform(rng, 0.1, 2.0);
   setup.b = pick(rng, 0, 1) == 0 ? 0.0 : uniform(rng, 0.1, 1.0);
   setup.cost_recover = uniform(rng, 0.3, 1.5);
   RandomGame g;
-  g.spec = testing::make_game(setup, random_graph(rng, n, max_edges));
-  g.snapshot = testing::make_snapshot(g.spec, Role::attacker, 0,
-                                      std::vector<double>(static_cast<std::size_t>(n)));
+  g.spec = test::make_game(setup, random_graph(rng, n, max_edges));
+  g.snapshot = test::make_snapshot(g.spec, Role::attacker, 0,
+                                   std::vector<double>(static_cast<std::size_t>(n)));
   g.snapshot.x = State(n, dims);
   for (Eigen::Index i = 0; i < g.snapshot.x.size(); ++i)
     g.snapshot.x.data()[i] = uniform(rng, -10.0, 10.0);
