@@ -43,6 +43,14 @@ Snapshot agreeing_swarm() {
   return make_snapshot(make_game(g, path(20)), Role::attacker, 0, std::vector<double>(20, 1.0));
 }
 
+// The time from reaching the limit to the stop, as measured in an optimised build; the
+// sanitizers' instrumentation makes every node some ten times dearer.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kStopWithin = 0.3;
+#else
+constexpr double kStopWithin = 0.03;
+#endif
+
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
@@ -73,7 +81,7 @@ TEST(PlannerLimits, NodeLimitStopsADecisionSoonAfterItIsReached) {
       refused[extra == 1 ? 0 : 1] = best;
     }
     std::printf("refused after %.4f s and %.4f s on %d threads\n", refused[0], refused[1], threads);
-    EXPECT_LT(refused[1] - refused[0], 0.03) << threads << " threads";
+    EXPECT_LT(refused[1] - refused[0], kStopWithin) << threads << " threads";
     // Exact on both thread counts: what the decision creates is the limit that lets it through.
     o.node_limit = full.created;
     const Plan fits = RollingHorizonPlanner(o).plan(s, 1);
