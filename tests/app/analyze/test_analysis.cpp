@@ -16,7 +16,7 @@
 #include "app/cli/commands.hpp"
 #include "app/scenario/scenario.hpp"
 #include "app/trace/recorder.hpp"
-#include "support/trace_lines.hpp"
+#include "support/run.hpp"
 
 namespace jamsim {
 namespace {

@@ -26,8 +26,8 @@
 #include "app/run/simulation.hpp"
 #include "app/scenario/scenario.hpp"
 #include "players/search/rolling_horizon.hpp"
+#include "support/run.hpp"
 #include "support/temp_dir.hpp"
-#include "support/trace_lines.hpp"
 
 namespace jamsim {
 namespace {
