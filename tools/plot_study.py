@@ -43,7 +43,7 @@ METRICS = NUMERIC_METRICS + BOOLEAN_METRICS
 STATUSES = ("ok", "invalid", "failed")
 VERDICTS = ("consistent", "inconsistent", "not settled")
 AGGREGATES = ("mean", "median", "max", "frac-consensus")
-MAX_AXIS_VALUES = 60  # beyond this a heatmap's cells cannot carry their annotations
+MAX_AXIS_VALUES = {"heatmap": 60, "line": 200}  # beyond these, annotations cannot be read
 
 JSON_NUMBER = re.compile(r"-?(?:0|[1-9][0-9]*)(?:\.[0-9]+)?(?:[eE][+-]?[0-9]+)?")
 INCONSISTENT = "#d0021b"
@@ -172,6 +172,15 @@ def classify_columns(path, header, rows):
                 raise InputError(f"{path}: no column {name!r}, which {manifest_path} lists")
         return axes, [r for r in random if r not in axes], manifest_path
     return split_random(others, rows)
+
+
+def axis_values(rows, name, args, kind):
+    """The axis's distinct values in order, at most as many as a figure of `kind` can label."""
+    values = sort_values([r[name] for r in rows])
+    if len(values) > MAX_AXIS_VALUES[kind]:
+        raise InputError(f"{args.results}: column {name!r} has {len(values)} values; a {kind} "
+                         f"shows at most {MAX_AXIS_VALUES[kind]}")
+    return values
 
 
 def sort_values(texts):
@@ -304,12 +313,8 @@ def draw_cell(ax, i, j, cell, args, colour):
 
 def plot_heatmap(plt, pd, rows, info, args):
     import matplotlib
-    xs = sort_values([r[args.x] for r in rows])
-    ys = sort_values([r[args.y] for r in rows])
-    for name, values in ((args.x, xs), (args.y, ys)):
-        if len(values) > MAX_AXIS_VALUES:
-            raise InputError(f"{args.results}: column {name!r} has {len(values)} values; a "
-                             f"heatmap shows at most {MAX_AXIS_VALUES}")
+    xs = axis_values(rows, args.x, args, "heatmap")
+    ys = axis_values(rows, args.y, args, "heatmap")
     cells = cell_summaries(pd, rows, [args.x, args.y], args.metric, args.agg,
                            f"condition_{args.condition}")
     args.cells = len(xs) * len(ys)
@@ -348,33 +353,39 @@ def half_widths(positions):
              (gaps[k] if k < len(gaps) else gaps[-1]) / 2) for k in range(len(positions))]
 
 
-def plot_line(plt, pd, rows, info, args):
+def mark_line_point(ax, k, p, span, cell, args):
+    """The marks of one axis value in a line plot: grey when invalid only, a red hatched frame and
+    "!" when inconsistent, a bar along the top when the condition holds, the run counts below."""
     from matplotlib.patches import Rectangle
     from matplotlib.transforms import blended_transform_factory
-    xs = sort_values([r[args.x] for r in rows])
+    top = blended_transform_factory(ax.transData, ax.transAxes)
+    if cell["ok"] == 0 and cell["failed"] == 0:
+        ax.axvspan(*span, color=INVALID, alpha=0.7, lw=0, zorder=0).set_gid(f"invalid-{k}")
+    if cell["inconsistent"]:
+        frame_hatched(ax, (span[0], 0, span[1] - span[0], 1), (0.06 * (span[1] - span[0]), 0.02),
+                      f"inconsistent-{k}", transform=top, face="none")
+        ax.text(p, 0.9, "!", transform=top, ha="center", fontsize=16, fontweight="bold",
+                color=INCONSISTENT, zorder=6)
+    if cell["condition"]:
+        bar = Rectangle((span[0], 0.965), span[1] - span[0], 0.025, transform=top,
+                        facecolor=CONDITION, lw=0, zorder=3)
+        bar.set_gid(f"condition-{args.condition}-{k}")
+        ax.add_patch(bar)
+    ax.text(p, 0.02, cell_text(cell, args.agg).split("\n", 1)[-1], transform=top,
+            ha="center", va="bottom", fontsize=7, color="#333333", zorder=5)
+
+
+def plot_line(plt, pd, rows, info, args):
+    xs = axis_values(rows, args.x, args, "line")
     numeric = all(number_or_none(v) is not None for v in xs)
     pos = [float(v) for v in xs] if numeric else list(range(len(xs)))
     cells = cell_summaries(pd, rows, [args.x], args.metric, args.agg, f"condition_{args.condition}")
     fig, ax = plt.subplots(figsize=(max(7.0, 0.6 * len(xs) + 3), 4.8))
-    top = blended_transform_factory(ax.transData, ax.transAxes)
     line_x, line_y, lo, hi = [], [], [], []
-    for k, (xv, (left, right)) in enumerate(zip(xs, half_widths(pos))):
+    widths = half_widths(pos)
+    for k, (xv, (left, right)) in enumerate(zip(xs, widths)):
         cell, p = cells[(xv,)], pos[k]
-        span = (p - 0.9 * left, p + 0.9 * right)
-        if cell["ok"] == 0 and cell["failed"] == 0:
-            ax.axvspan(*span, color=INVALID, alpha=0.7, lw=0, zorder=0).set_gid(f"invalid-{k}")
-        if cell["inconsistent"]:
-            frame_hatched(ax, (span[0], 0, span[1] - span[0], 1), (0.06 * (span[1] - span[0]), 0.02),
-                          f"inconsistent-{k}", transform=top, face="none")
-            ax.text(p, 0.9, "!", transform=top, ha="center", fontsize=16, fontweight="bold",
-                    color=INCONSISTENT, zorder=6)
-        if cell["condition"]:
-            bar = Rectangle((span[0], 0.965), span[1] - span[0], 0.025, transform=top,
-                            facecolor=CONDITION, lw=0, zorder=3)
-            bar.set_gid(f"condition-{args.condition}-{k}")
-            ax.add_patch(bar)
-        ax.text(p, 0.02, cell_text(cell, args.agg).split("\n", 1)[-1], transform=top,
-                ha="center", va="bottom", fontsize=7, color="#333333", zorder=5)
+        mark_line_point(ax, k, p, (p - 0.9 * left, p + 0.9 * right), cell, args)
         if cell["value"] is None:
             continue
         line_x.append(p)
@@ -396,7 +407,6 @@ def plot_line(plt, pd, rows, info, args):
         ax.set_ylim(-0.15, 1.25)
     else:
         ax.margins(y=0.25)
-    widths = half_widths(pos)
     ax.set_xlim(pos[0] - widths[0][0], pos[-1] + widths[-1][1])
     ax.set_xticks(pos)
     ax.set_xticklabels(xs, rotation=0 if max(map(len, xs)) < 6 else 30, fontsize="small")
