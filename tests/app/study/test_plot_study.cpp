@@ -273,6 +273,13 @@ TEST_F(PlotStudyInput, BadResultsAreRefusedNamingTheFileAndColumn) {
   EXPECT_EQ(plot(status, kHeatmap + quoted(out), &errors), 2);
   EXPECT_THAT(errors, HasSubstr("status.csv:2: column 'status': 'done'"));
 
+  // A manifest beside the results names the axes; one the header lacks is bad input.
+  std::ofstream(dir_ / "grid.results.csv.json")
+      << R"({"axes": ["attacker.period", "attacker.offset"], "random": ["network.x0"]})";
+  EXPECT_EQ(plot(results, kHeatmap + quoted(out), &errors), 2);
+  EXPECT_THAT(errors, HasSubstr("grid.results.csv: no column 'attacker.offset', which "));
+  EXPECT_THAT(errors, HasSubstr("grid.results.csv.json lists"));
+
   EXPECT_FALSE(fs::exists(out));  // nothing written on bad input
 }
 
