@@ -27,7 +27,6 @@ else (a library missing, a figure that could not be written).
 import argparse
 import csv
 import json
-import math
 import os
 import re
 import sys
