@@ -33,6 +33,14 @@ jamsim_library(jamsim_analyze app/analyze analyze/analyze.cpp analyze/paper_fact
                analyze/report_text.cpp)
 target_link_libraries(jamsim_analyze PUBLIC jamsim_trace PRIVATE fmt::fmt)
 
+# Studies (`jamsim sweep`): the results file, its manifest, resume, selections, merge, the executor.
+jamsim_library(jamsim_study app/study study/results_layout.cpp study/results_writer.cpp
+               study/results_scan.cpp study/manifest.cpp study/selection.cpp study/merge.cpp
+               study/executor.cpp study/stop_signals.cpp study/progress_line.cpp
+               study/study_runner.cpp study/input_error_at.cpp)
+target_link_libraries(jamsim_study PUBLIC jamsim_errors PRIVATE jamsim_run Boost::boost
+                      nlohmann_json::nlohmann_json Threads::Threads)
+
 jamsim_library(jamsim_cli app/cli cli/commands.cpp cli/trace_command.cpp)
 target_link_libraries(jamsim_cli PUBLIC jamsim_run jamsim_analyze PRIVATE fmt::fmt)
 
