@@ -1,5 +1,6 @@
 #include "app/study/results_layout.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
@@ -52,6 +53,11 @@ void check_keys(const std::vector<std::string>& keys, const std::vector<KeyValue
                            " do not match the results layout");
 }
 
+// A character that a field must be quoted for (besides the comma), or that a line cannot hold.
+bool is_special(char c) {
+  return c == '"' || c == '\r' || c == '\n';
+}
+
 std::string wall_text(double seconds) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.3f", seconds);
@@ -88,6 +94,8 @@ std::string format_row(const ResultsLayout& layout, const RunPoint& point,
 }
 
 std::string csv_field(std::string_view text) {
+  if (!std::any_of(text.begin(), text.end(), [](char c) { return c == ',' || is_special(c); }))
+    return std::string(text);
   std::string flat;
   flat.reserve(text.size());
   bool quote = false;
@@ -130,10 +138,11 @@ std::optional<std::vector<std::string>> parse_csv_line(std::string_view line) {
       }
       if (i < line.size() && line[i] != ',') return std::nullopt;  // text after a closing quote
     } else {
-      while (i < line.size() && line[i] != ',') {
-        if (line[i] == '"' || line[i] == '\r' || line[i] == '\n') return std::nullopt;
-        field += line[i++];
-      }
+      const std::size_t end = std::min(line.find(',', i), line.size());
+      const std::string_view text = line.substr(i, end - i);
+      if (std::any_of(text.begin(), text.end(), is_special)) return std::nullopt;
+      field.assign(text);
+      i = end;
     }
     if (i >= line.size()) break;
     ++i;  // the comma

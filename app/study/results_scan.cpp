@@ -51,6 +51,32 @@ std::ifstream open_results(const std::string& path) {
   return in;
 }
 
+// Reads a row again at its offset, seeking only when rows are not read in file order (a finished
+// study's rows are nearly in id order, so this mostly reads straight through).
+class RowReader {
+ public:
+  explicit RowReader(std::string path) : path_(std::move(path)), in_(open_results(path_)) {}
+  std::string line_at(const RowLocation& at) {
+    if (at.offset != next_) {
+      in_.clear();
+      in_.seekg(at.offset);
+    }
+    LineReader reader(in_, path_);
+    std::string line;
+    bool complete = false;
+    if (!reader.next(line, complete, at.line) || !complete)
+      throw std::runtime_error(path_ + " changed while it was read");
+    next_ = at.offset + reader.offset();
+    return line;
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  std::ifstream in_;
+  std::int64_t next_ = 0;
+};
+
 // What identifies a run: its replication and its axis values (a unit separator between them,
 // which canonical JSON never holds).
 std::string point_key(const RunPoint& p) {
@@ -156,17 +182,9 @@ class Scanner {
   }
 
   std::vector<std::string> reread(const RowLocation& at) {
-    const ResultsScan::FileScan& scan = out_.files[static_cast<std::size_t>(at.file)];
-    auto& in = streams_[at.file];
-    if (!in.is_open()) in = open_results(scan.path);
-    in.clear();
-    in.seekg(at.offset);
-    LineReader reader(in, scan.path);
-    std::string line;
-    bool complete = false;
-    if (!reader.next(line, complete, at.line) || !complete)
-      throw std::runtime_error(scan.path + " changed while it was read");
-    return parse_row(scan.path, at.line, line);
+    const std::string& path = out_.files[static_cast<std::size_t>(at.file)].path;
+    RowReader& reader = readers_.try_emplace(at.file, path).first->second;
+    return parse_row(path, at.line, reader.line_at(at));
   }
 
   RowLocation find(const RunPoint& point) {
@@ -191,7 +209,9 @@ class Scanner {
     throw_input_error(fb.path, static_cast<int>(b.line), 1, "",
                       "a second row of run " + std::to_string(point.id) + " (replication " +
                           std::to_string(point.replication) + " of its point); the first is " +
-                          fa.path + ":" + std::to_string(a.line));
+                          fa.path + ":" + std::to_string(a.line) +
+                          " (a study that lists a value twice in an axis has that point twice: "
+                          "remove the repeat)");
   }
 
   void check_identity(const RunPoint& point, const RowLocation& at,
@@ -217,7 +237,7 @@ class Scanner {
   ResultsScan out_;
   std::hash<std::string> hash_;
   std::unordered_multimap<std::size_t, RowLocation> rows_;
-  std::unordered_map<std::int32_t, std::ifstream> streams_;
+  std::unordered_map<std::int32_t, RowReader> readers_;
 };
 
 }  // namespace
@@ -231,17 +251,10 @@ ResultsScan scan_results(const std::vector<std::string>& files, const ResultsLay
 
 namespace {
 
-std::string rewrite_row(std::istream& in, const std::string& path, const RowLocation& at,
-                        std::int64_t id, const RowColumns& columns, RowCounts& counts) {
-  in.clear();
-  in.seekg(at.offset);
-  LineReader reader(in, path);
-  std::string line;
-  bool complete = false;
-  if (!reader.next(line, complete, at.line) || !complete)
-    throw std::runtime_error(path + " changed while it was read");
-  auto fields = parse_csv_line(line);
-  if (!fields) throw std::runtime_error(path + " changed while it was read");
+std::string rewrite_row(RowReader& in, const RowLocation& at, std::int64_t id,
+                        const RowColumns& columns, RowCounts& counts) {
+  auto fields = parse_csv_line(in.line_at(at));
+  if (!fields) throw std::runtime_error(in.path() + " changed while it was read");
   (*fields)[0] = std::to_string(id);
   switch (parse_status((*fields)[columns.status]).value_or(RunStatus::failed)) {
     case RunStatus::ok:
@@ -265,14 +278,15 @@ std::string rewrite_row(std::istream& in, const std::string& path, const RowLoca
 RowCounts write_rows(std::ofstream& out, const ResultsScan& scan, const RowColumns& columns,
                      const std::function<bool(std::int64_t)>& keep) {
   RowCounts counts;
-  std::vector<std::ifstream> inputs;
-  for (const auto& f : scan.files) inputs.push_back(open_results(f.path));
+  std::vector<RowReader> inputs;
+  inputs.reserve(scan.files.size());
+  for (const auto& f : scan.files) inputs.emplace_back(f.path);
   for (std::size_t id = 0; id < scan.by_id.size(); ++id) {
     const RowLocation& at = scan.by_id[id];
     const auto run = static_cast<std::int64_t>(id);
     if (at.file < 0 || !keep(run)) continue;
     const auto file = static_cast<std::size_t>(at.file);
-    out << rewrite_row(inputs[file], scan.files[file].path, at, run, columns, counts);
+    out << rewrite_row(inputs[file], at, run, columns, counts);
   }
   return counts;
 }

@@ -44,8 +44,12 @@ struct FakeStudy {
     for (const auto& kv : p.axes) mix(kv.value);
     mix(std::to_string(p.replication));
     p.seed = h;
-    p.drawn = {{"attacker.offset", std::to_string(h % 3)},
-               {"network.x0", "[" + std::to_string(h % 5) + "," + std::to_string(h / 7 % 5) + "]"}};
+    std::string x0(1, '[');
+    x0 += std::to_string(h % 5);
+    x0 += ',';
+    x0 += std::to_string(h / 7 % 5);
+    x0 += ']';
+    p.drawn = {{"attacker.offset", std::to_string(h % 3)}, {"network.x0", x0}};
     return p;
   }
 
@@ -64,7 +68,8 @@ struct FakeStudy {
   study::StudyIdentity identity() const {
     study::StudyIdentity s;
     s.name = "fake";
-    s.study_sha1 = "study-" + std::to_string(count());
+    s.study_sha1 = "study-";  // appended: "..." + std::string&& trips gcc 12's -Wrestrict
+    s.study_sha1 += std::to_string(count());
     s.scenario_sha1 = "0123456789abcdef";
     s.set = {{"steps", "300"}};
     s.version = "test";

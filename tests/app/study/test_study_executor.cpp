@@ -71,7 +71,9 @@ TEST(StudyExecutor, InvalidRunsExitZero) {
 
 TEST(StudyExecutor, NoMoreRunsThanJobsAreEverInFlight) {
   const test::TempDir dir;
-  const FakeStudy s{{{"a", std::vector<std::string>(50, "1")}}, 40};  // 2000 runs
+  std::vector<std::string> values;
+  for (int i = 0; i < 50; ++i) values.push_back(std::to_string(i));
+  const FakeStudy s{{{"a", values}}, 40};  // 2000 runs
   ResultsLayout layout = s.layout();
   auto writer = ResultsWriter::create(dir.file("b.csv"), layout);
   std::atomic<int> active{0}, most{0};

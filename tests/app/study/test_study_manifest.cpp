@@ -35,7 +35,9 @@ TEST(StudyManifest, RecordsHashesAxesNAndEachSelectedRunsOverrides) {
 
 TEST(StudyManifest, TheHashesReadBackWithoutTheOverrides) {
   const test::TempDir dir;
-  const FakeStudy s{{{"a", std::vector<std::string>(100, "1")}}, 10};
+  std::vector<std::string> values;
+  for (int i = 0; i < 100; ++i) values.push_back(std::to_string(i));
+  const FakeStudy s{{{"a", values}}, 10};
   const std::string path = dir.file("m.json");
   write_manifest(path, s.identity(), s.source(), Selection{});
   const ManifestHashes h = read_manifest_hashes(path);
