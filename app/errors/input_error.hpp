@@ -8,22 +8,31 @@
 
 namespace jamsim {
 
+// What kind of mistake an InputError reports, for callers that treat some differently (a study
+// refuses a key path the scenario does not have or a value of the wrong type for its key, and
+// leaves a value out of range to the run): the YAML itself, a key the schema does not have, a
+// value of the wrong type for its key, or a value of the right type that is not allowed.
+enum class InputProblem { syntax, unknown_key, wrong_type, bad_value };
+
 class InputError : public Error {
  public:
   // line and column are 1-based; 0 means unknown (the file as a whole).
-  InputError(std::string file, int line, int column, std::string key, std::string message)
+  InputError(std::string file, int line, int column, std::string key, std::string message,
+             InputProblem problem = InputProblem::bad_value)
       : Error(format(file, line, column, key, message), ErrorKind::bad_input),
         file_(std::move(file)),
         line_(line),
         column_(column),
         key_(std::move(key)),
-        message_(std::move(message)) {}
+        message_(std::move(message)),
+        problem_(problem) {}
 
   const std::string& file() const { return file_; }
   int line() const { return line_; }
   int column() const { return column_; }
   const std::string& key() const { return key_; }
   const std::string& message() const { return message_; }
+  InputProblem problem() const { return problem_; }
 
  private:
   static std::string format(const std::string& file, int line, int column, const std::string& key,
@@ -40,6 +49,7 @@ class InputError : public Error {
   int column_;
   std::string key_;
   std::string message_;
+  InputProblem problem_;
 };
 
 }  // namespace jamsim
