@@ -1,5 +1,6 @@
 # The application, one folder per concern, bottom up: errors, text <- scenario <- cosim <- trace
-# (the recorder) <- run <- analyze <- cli (the subcommands and the `jamsim` executable).
+# (the recorder) <- run <- analyze <- cli (the subcommands and the `jamsim` executable); study
+# (a study's file and runs) stands on scenario alone.
 configure_file(cli/version.hpp.in ${CMAKE_BINARY_DIR}/generated/app/version.hpp @ONLY)
 add_library(jamsim_version INTERFACE)
 target_include_directories(jamsim_version INTERFACE $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
@@ -14,6 +15,16 @@ jamsim_library(jamsim_scenario app/scenario scenario/yaml_reader.cpp scenario/sc
                scenario/endpoint.cpp scenario/peer_token.cpp scenario/strategy_names.cpp)
 target_link_libraries(jamsim_scenario PUBLIC jamsim_players jamsim_errors jamsim_text
                       PRIVATE yaml-cpp)
+
+# A study (docs/studies.md): its file, its runs' points, seeds and draws; not their execution.
+jamsim_library(jamsim_study app/study study/study.cpp study/study_file.cpp study/canonical.cpp
+               study/canonical_yaml.cpp study/metric_names.cpp study/run_seed.cpp
+               study/draws.cpp study/run_plan.cpp study/check_study.cpp study/list_lengths.cpp
+               study/run_list.cpp)
+target_link_libraries(jamsim_study PUBLIC jamsim_scenario
+                      PRIVATE yaml-cpp Boost::boost nlohmann_json::nlohmann_json)
+# The draws' formula rounds after each operation (docs/studies.md); a fused multiply-add would not.
+set_source_files_properties(study/draws.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 jamsim_library(jamsim_cosim app/cosim cosim/peer_link.cpp cosim/cosim_session.cpp
                cosim/external_swarm.cpp)

@@ -1,0 +1,45 @@
+// A run's seed and its random keys' streams (docs/studies.md, "Seeds"): functions of what
+// identifies the run (the study's seed, its point's canonical values, its replication), never of
+// its position, so a grown study keeps every old run's seed, and a run is the same on any machine.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "app/study/run_point.hpp"
+
+namespace jamsim::study {
+
+// The first 8 bytes of the SHA-1 digest (FIPS 180-4) of `bytes`, read as a big-endian integer.
+std::uint64_t sha1_prefix64(std::string_view bytes);
+
+// The canonical JSON text the run seed hashes: [seed,{"key":value,...},replication] with the
+// point's keys sorted by bytes, no spaces, values as their canonical text.
+std::string seed_message(std::uint64_t study_seed, const std::vector<KeyValue>& point,
+                         std::int64_t replication);
+std::uint64_t run_seed(std::uint64_t study_seed, const std::vector<KeyValue>& point,
+                       std::int64_t replication);
+
+// The start of a random key's stream: sha1_prefix64 of [run_seed,"key"]. Each key has its own,
+// so adding a random key changes no other key's draws.
+std::uint64_t stream_seed(std::uint64_t run_seed, std::string_view key);
+
+// SplitMix64 (Steele, Lea and Flood, OOPSLA 2014; the reference code is Vigna's splitmix64.c):
+// 64-bit state, each call adds the golden gamma and mixes.
+class SplitMix64 {
+ public:
+  explicit SplitMix64(std::uint64_t state) : state_(state) {}
+  std::uint64_t next() {
+    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+  }
+
+ private:
+  std::uint64_t state_;
+};
+
+}  // namespace jamsim::study
