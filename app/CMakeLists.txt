@@ -1,5 +1,6 @@
 # The application, one folder per concern, bottom up: errors, text <- scenario <- cosim <- trace
-# (the recorder) <- run <- analyze <- cli (the subcommands and the `jamsim` executable).
+# (the recorder) <- run <- analyze <- study (`jamsim sweep`) <- cli (the subcommands and the `jamsim`
+# executable).
 configure_file(cli/version.hpp.in ${CMAKE_BINARY_DIR}/generated/app/version.hpp @ONLY)
 add_library(jamsim_version INTERFACE)
 target_include_directories(jamsim_version INTERFACE $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
@@ -33,13 +34,20 @@ jamsim_library(jamsim_analyze app/analyze analyze/analyze.cpp analyze/paper_fact
                analyze/report_text.cpp)
 target_link_libraries(jamsim_analyze PUBLIC jamsim_trace PRIVATE fmt::fmt)
 
-# Studies (`jamsim sweep`): the results file, its manifest, resume, selections, merge, the executor.
-jamsim_library(jamsim_study app/study study/results_layout.cpp study/results_writer.cpp
+# Studies (`jamsim sweep`, docs/studies.md): the study file, its runs' points, seeds and draws; the
+# results file, its manifest, resume, selections, merge and the executor.
+jamsim_library(jamsim_study app/study study/study.cpp study/study_file.cpp study/canonical.cpp
+               study/canonical_yaml.cpp study/metric_names.cpp study/run_seed.cpp
+               study/draws.cpp study/run_plan.cpp study/check_study.cpp study/list_lengths.cpp
+               study/run_list.cpp study/results_layout.cpp study/results_writer.cpp
                study/results_scan.cpp study/manifest.cpp study/selection.cpp study/merge.cpp
                study/executor.cpp study/stop_signals.cpp study/progress_line.cpp
                study/study_runner.cpp study/input_error_at.cpp)
-target_link_libraries(jamsim_study PUBLIC jamsim_errors PRIVATE jamsim_run Boost::boost
-                      nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(jamsim_study PUBLIC jamsim_scenario jamsim_errors
+                      PRIVATE jamsim_run yaml-cpp Boost::boost nlohmann_json::nlohmann_json
+                              Threads::Threads)
+# The draws' formula rounds after each operation (docs/studies.md); a fused multiply-add would not.
+set_source_files_properties(study/draws.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 jamsim_library(jamsim_cli app/cli cli/commands.cpp cli/trace_command.cpp)
 target_link_libraries(jamsim_cli PUBLIC jamsim_run jamsim_analyze PRIVATE fmt::fmt)
