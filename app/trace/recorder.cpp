@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <boost/uuid/detail/sha1.hpp>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <numeric>
 
@@ -57,7 +58,10 @@ Recorder::Recorder(const Scenario& scenario, Step steps, TraceHeader header, Lin
       header_(std::move(header)),
       trace_(trace),
       series_(series),
-      x_(scenario.x0) {}
+      x_(scenario.x0),
+      window_(summary_window(scenario)),
+      cluster_tol_(scenario.summary.cluster_tol > 0 ? scenario.summary.cluster_tol
+                                                    : default_cluster_tolerance(scenario.x0)) {}
 
 void Recorder::attach(Kernel& kernel) {
   id_ = kernel.add(*this);
@@ -141,6 +145,7 @@ void Recorder::handle(const Event& event, Kernel& kernel) {
       write(j.dump());
     } else if constexpr (std::is_same_v<T, DecisionMade>) {
       ++summary_.decisions[static_cast<std::size_t>(index(p.who))];
+      if (p.has_value) summary_.nodes[static_cast<std::size_t>(index(p.who))] += p.nodes;
       Json j;
       j["type"] = "decision";
       j["k"] = p.k;
@@ -234,22 +239,53 @@ void Recorder::write_step(Step k) {
     series_->write_line(row);
   }
   active_history_.push_back(current_.active);
+  track_step(k);
   completed_ = k + 1;
   current_ = StepRecord{};
+}
+
+// The summary's running parts, from the same values the step record holds.
+void Recorder::track_step(Step k) {
+  summary_.z_final = current_.z;
+  summary_.utility_attacker += scenario_.game->attacker_payoff(current_.z, current_.c);
+  if (state_groups(x_, cluster_tol_).size() != 1)
+    summary_.consensus_step.reset();
+  else if (!summary_.consensus_step)
+    summary_.consensus_step = k;
+  recent_.push_back(RecentStep{k, spent_[0], current_.attack.strong});
+  if (recent_.size() > static_cast<std::size_t>(window_) + 1) recent_.pop_front();
+}
+
+// The window's spending (from the step before it, as `jamsim analyze` reads the trace) and its
+// first step without every edge strongly jammed.
+void Recorder::summarise_window() {
+  const Step length = std::min(window_, completed_);
+  summary_.window_length = length;
+  if (length == 0) return;
+  const auto first = recent_.size() - static_cast<std::size_t>(length);
+  const double before = first > 0 ? recent_[first - 1].spent_attacker : 0.0;
+  summary_.window_spent_attacker = recent_.back().spent_attacker - before;
+  const Mask all = scenario_.game->graph.all_edges();
+  for (std::size_t i = first; i < recent_.size(); ++i)
+    if (recent_[i].strong != all) {
+      summary_.strong_gap = StrongGap{recent_[i].k, recent_[i].strong};
+      break;
+    }
 }
 
 void Recorder::finish(Kernel& kernel) {
   const Graph& graph = scenario_.game->graph;
   summary_.steps = completed_;
   summary_.error = kernel.failure();
-  const auto window = static_cast<std::size_t>(summary_window(scenario_));
+  summarise_window();
+  const auto window = static_cast<std::size_t>(window_);
   const std::size_t from = active_history_.size() > window ? active_history_.size() - window : 0;
   // After no step the union has no edge: every agent is its own cluster (MODEL.md section 9).
   summary_.clusters = union_clusters(
       graph, std::vector<Mask>(active_history_.begin() + static_cast<std::ptrdiff_t>(from),
                                active_history_.end()));
-  const double tol = scenario_.summary.cluster_tol > 0 ? scenario_.summary.cluster_tol
-                                                       : default_cluster_tolerance(scenario_.x0);
+  const double tol = cluster_tol_;
+  summary_.cluster_tol = tol;
   summary_.state_groups = state_groups(x_, tol);
   summary_.x_final = x_;
   summary_.spent = spent_;

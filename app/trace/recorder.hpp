@@ -3,6 +3,8 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
+#include <deque>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,15 +22,35 @@ namespace jamsim {
 // The recorder's own timer: write the step record once the step has settled.
 struct MeasureDue {};
 
+// A step of the summary window at which the attacker strongly jammed less than every edge.
+struct StrongGap {
+  Step k = 0;
+  Mask strong = 0;  // what it strongly jammed then
+};
+
+// Everything here is computed as the run goes, with or without a trace, and equals what the
+// trace gives (docs/studies.md, "Metrics"); the trace itself records only part of it.
 struct RunSummary {
   Step steps = 0;
   std::vector<std::vector<int>> clusters;      // components of the recent union graph
   std::vector<std::vector<int>> state_groups;  // agents with equal final states
+  double cluster_tol = 0.0;                    // the tolerance of the state groups
   State x_final;
   std::array<double, 2> spent{};
   double wasted_defender = 0.0;
   std::array<int, 2> decisions{};
-  std::string error;  // empty when the run completed
+  std::array<std::uint64_t, 2> nodes{};  // planner nodes summed over each player's decisions
+  // The first step k from which X[k+1] is one state group at every step to the end; empty when
+  // the last step's states are not one group (or no step ran).
+  std::optional<Step> consensus_step;
+  std::optional<double> z_final;  // z of the last step; empty when no step ran
+  double utility_attacker = 0.0;  // the attacker's stage payoffs a z_k - b c_k, summed in order
+  // The summary window as the run covered it (the last min(window, steps) steps), what
+  // `jamsim analyze` judges the theory's results by (app/analyze/judge.hpp).
+  Step window_length = 0;
+  double window_spent_attacker = 0.0;   // the attacker's spending over it
+  std::optional<StrongGap> strong_gap;  // its first step without every edge strongly jammed
+  std::string error;                    // empty when the run completed
 };
 
 struct TraceHeader {
@@ -61,9 +83,17 @@ class Recorder final : public Process {
     double c = 0.0;
     int components = 0;
   };
+  // What the summary keeps of a recent step: the window's spending and strong jams.
+  struct RecentStep {
+    Step k = 0;
+    double spent_attacker = 0.0;
+    Mask strong = 0;
+  };
   void write(const std::string& line);
   void write_step(Step k);
   void write_header();
+  void track_step(Step k);
+  void summarise_window();
 
   const Scenario& scenario_;
   Step steps_;
@@ -77,6 +107,9 @@ class Recorder final : public Process {
   double wasted_ = 0.0;
   State x_;
   std::vector<Mask> active_history_;
+  std::deque<RecentStep> recent_;  // the last window + 1 steps
+  Step window_;
+  double cluster_tol_;
   Step completed_ = 0;
   RunSummary summary_;
 };
