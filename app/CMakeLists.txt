@@ -30,7 +30,7 @@ target_link_libraries(jamsim_run PUBLIC jamsim_trace spdlog::spdlog)
 jamsim_library(jamsim_analyze app/analyze analyze/analyze.cpp analyze/paper_facts.cpp
                analyze/read_trace.cpp analyze/trace_checks.cpp analyze/implication_rules.cpp
                analyze/implications.cpp analyze/judge.cpp analyze/report_json.cpp
-               analyze/report_text.cpp)
+               analyze/report_text.cpp analyze/run_theory.cpp)
 target_link_libraries(jamsim_analyze PUBLIC jamsim_trace PRIVATE fmt::fmt)
 
 jamsim_library(jamsim_cli app/cli cli/commands.cpp cli/trace_command.cpp)

@@ -47,7 +47,8 @@ int analyze(const AnalyzeCommand& cmd, std::ostream& out, std::ostream& err) {
     for (const std::string& w : a.run->warnings) err << w << "\n";
     derive_outcome(*a.run, s);
     a.run->checks = trace_checks(*a.run, *s.game, ctx.facts);
-    for (const Implication& im : a.implications) a.verdicts.push_back(judge(im, *a.run, ctx));
+    const Outcome outcome = outcome_of(*a.run, *s.game);
+    for (const Implication& im : a.implications) a.verdicts.push_back(judge(im, outcome, ctx));
   }
   const auto found = contradictions(a);
   for (const auto& [id, what] : found) a.inconsistent.push_back(id);

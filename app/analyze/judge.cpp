@@ -6,10 +6,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/analyze/trace_checks.hpp"
+
 namespace jamsim::analysis {
 namespace {
 
-std::string observed_text(const Run& run) {
+std::string observed_text(const Outcome& run) {
   const int clusters = run.cluster_count();
   return fmt::format("{} cluster{} {}", clusters, clusters == 1 ? "" : "s",
                      group_text(run.clusters));
@@ -20,7 +22,7 @@ bool is_remark_rem2(const Implication& im) {
          im.entry->which == ImplicationId::rem2_sufficient;
 }
 
-Verdict not_applicable(const Implication& im, const Run& run) {
+Verdict not_applicable(const Implication& im, const Outcome& run) {
   Verdict v{"not applicable", "", false};
   // Remark rem2 never applies in jamsim; what it would say is still worth comparing.
   if (im.forecast.prediction != Prediction::none && is_remark_rem2(im))
@@ -30,17 +32,13 @@ Verdict not_applicable(const Implication& im, const Run& run) {
 }
 
 // The proof of Proposition lem3.5 says the attacker strongly jams every edge at every step.
-Verdict judge_all_apart(const Implication& im, const Run& run, const Context& c) {
+Verdict judge_all_apart(const Implication& im, const Outcome& run, const Context& c) {
   if (run.cluster_count() == c.facts.n)
     return {"consistent", fmt::format("All {} agents stay apart.", c.facts.n), false};
   std::string when;
-  for (std::size_t i = run.steps.size() - static_cast<std::size_t>(run.window_length);
-       i < run.steps.size(); ++i)
-    if (run.steps[i].attack.strong != c.g.graph.all_edges()) {
-      when = fmt::format(" At step {} the attacker strongly jammed only [{}].", run.steps[i].k,
-                         fmt::join(mask_to_list(run.steps[i].attack.strong), ", "));
-      break;
-    }
+  if (run.strong_gap)
+    when = fmt::format(" At step {} the attacker strongly jammed only [{}].", run.strong_gap->k,
+                       fmt::join(mask_to_list(run.strong_gap->strong), ", "));
   return {"inconsistent",
           fmt::format("The run has {}, fewer than n = {}.{}", observed_text(run), c.facts.n, when),
           im.entry->proven};
@@ -58,7 +56,7 @@ std::string counting_note(const Implication& im, int clusters) {
 }
 
 // More clusters than the bound: sustainable (inconsistent) or on the reserve (not settled).
-Verdict judge_over_bound(const Implication& im, const Run& run, const Context& c) {
+Verdict judge_over_bound(const Implication& im, const Outcome& run, const Context& c) {
   const int clusters = run.cluster_count();
   const double rho = c.att.rho;
   const double rate = run.spend_rate_a();
@@ -98,9 +96,9 @@ Verdict judge_over_bound(const Implication& im, const Run& run, const Context& c
 }
 
 // The proof of Proposition lem3 says the defender wastes nothing under (a) or (b).
-void note_waste(const Implication& im, const Run& run, Verdict& v) {
-  if (im.entry->which != ImplicationId::lem3 || !im.applies() || run.steps.empty()) return;
-  const double wasted = run.last()->wasted_d;
+void note_waste(const Implication& im, const Outcome& run, Verdict& v) {
+  if (im.entry->which != ImplicationId::lem3 || !im.applies() || run.steps == 0) return;
+  const double wasted = run.wasted_d;
   if (wasted > kEnergySlack)
     v.detail += fmt::format(
         " Note: its proof says the defender wastes no energy under (a) or "
@@ -108,7 +106,7 @@ void note_waste(const Implication& im, const Run& run, Verdict& v) {
         num(wasted));
 }
 
-Verdict judge_prediction(const Implication& im, const Run& run, const Context& c) {
+Verdict judge_prediction(const Implication& im, const Outcome& run, const Context& c) {
   if (!im.applies()) return not_applicable(im, run);
   switch (im.forecast.prediction) {
     case Prediction::none:
@@ -120,8 +118,7 @@ Verdict judge_prediction(const Implication& im, const Run& run, const Context& c
       break;
   }
   // Every agent is its own cluster after no step (MODEL.md section 9): nothing was observed.
-  if (run.steps.empty())
-    return {"not settled", "The run completed no step: run it to tell.", false};
+  if (run.steps == 0) return {"not settled", "The run completed no step: run it to tell.", false};
   if (im.forecast.prediction == Prediction::all_apart) return judge_all_apart(im, run, c);
   if (run.cluster_count() > im.forecast.bound) return judge_over_bound(im, run, c);
   return {"consistent",
@@ -134,10 +131,14 @@ Verdict judge_prediction(const Implication& im, const Run& run, const Context& c
 
 }  // namespace
 
-Verdict judge(const Implication& im, const Run& run, const Context& c) {
+Verdict judge(const Implication& im, const Outcome& run, const Context& c) {
   Verdict v = judge_prediction(im, run, c);
   note_waste(im, run, v);
   return v;
+}
+
+Verdict judge(const Implication& im, const Run& run, const Context& c) {
+  return judge(im, outcome_of(run, c.g), c);
 }
 
 }  // namespace jamsim::analysis

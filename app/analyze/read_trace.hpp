@@ -35,6 +35,11 @@ struct TraceCheck {
   std::string detail;
 };
 
+// The attacker's spending per step over a window of `length` steps (0 for none).
+inline double spend_rate(double spend, Step length) {
+  return length > 0 ? spend / static_cast<double>(length) : 0.0;
+}
+
 struct Run {
   std::string file;
   std::string scenario_sha1;
@@ -60,9 +65,7 @@ struct Run {
 
   int cluster_count() const { return static_cast<int>(clusters.size()); }
   bool consensus() const { return clusters.size() == 1; }
-  double spend_rate_a() const {
-    return window_length > 0 ? window_spend_a / static_cast<double>(window_length) : 0.0;
-  }
+  double spend_rate_a() const { return spend_rate(window_spend_a, window_length); }
   const StepRow* last() const { return steps.empty() ? nullptr : &steps.back(); }
 };
 

@@ -50,6 +50,23 @@ void derive_outcome(Run& run, const Scenario& s) {
   }
 }
 
+Outcome outcome_of(const Run& run, const GameSpec& g) {
+  Outcome o;
+  o.steps = static_cast<Step>(run.steps.size());
+  o.clusters = run.clusters;
+  o.window_length = run.window_length;
+  o.window_spend_a = run.window_spend_a;
+  o.reserve_a = run.reserve_a;
+  if (const StepRow* last = run.last()) o.wasted_d = last->wasted_d;
+  const Mask all = g.graph.all_edges();
+  for (auto i = static_cast<std::size_t>(o.steps - o.window_length); i < run.steps.size(); ++i)
+    if (run.steps[i].attack.strong != all) {
+      o.strong_gap = StrongGap{run.steps[i].k, run.steps[i].attack.strong};
+      break;
+    }
+  return o;
+}
+
 TraceCheck check_energy(const Run& run, const GameSpec& g, Role role) {
   const bool attacker = role == Role::attacker;
   TraceCheck c{attacker ? "energy.attacker" : "energy.defender",

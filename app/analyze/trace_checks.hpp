@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "app/analyze/judge.hpp"
 #include "app/analyze/paper_facts.hpp"
 #include "app/analyze/read_trace.hpp"
 
@@ -12,6 +13,8 @@ namespace jamsim::analysis {
 // Fills the derived part of `run`: the summary window (the scenario's when the trace has none),
 // the clusters over it, the disconnected steps and the attacker's spending rate and reserve.
 void derive_outcome(Run& run, const Scenario& s);
+// What the judge reads of a run whose outcome is derived.
+Outcome outcome_of(const Run& run, const GameSpec& g);
 
 // One function per named check, in the order the report lists them.
 TraceCheck check_energy(const Run& run, const GameSpec& g, Role role);
