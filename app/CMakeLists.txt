@@ -33,6 +33,11 @@ jamsim_library(jamsim_analyze app/analyze analyze/analyze.cpp analyze/paper_fact
                analyze/report_text.cpp analyze/run_theory.cpp)
 target_link_libraries(jamsim_analyze PUBLIC jamsim_trace PRIVATE fmt::fmt)
 
+# A study row's metrics of one run (its summary and the theory's side), beside the study itself
+# in app/study: it needs analyze, the study needs it.
+jamsim_library(jamsim_study_metrics app/study study/run_metrics.cpp)
+target_link_libraries(jamsim_study_metrics PUBLIC jamsim_analyze PRIVATE fmt::fmt)
+
 jamsim_library(jamsim_cli app/cli cli/commands.cpp cli/trace_command.cpp)
 target_link_libraries(jamsim_cli PUBLIC jamsim_run jamsim_analyze PRIVATE fmt::fmt)
 
