@@ -31,20 +31,20 @@ target_link_libraries(jamsim_run PUBLIC jamsim_trace spdlog::spdlog)
 jamsim_library(jamsim_analyze app/analyze analyze/analyze.cpp analyze/paper_facts.cpp
                analyze/read_trace.cpp analyze/trace_checks.cpp analyze/implication_rules.cpp
                analyze/implications.cpp analyze/judge.cpp analyze/report_json.cpp
-               analyze/report_text.cpp)
+               analyze/report_text.cpp analyze/run_theory.cpp)
 target_link_libraries(jamsim_analyze PUBLIC jamsim_trace PRIVATE fmt::fmt)
 
 # Studies (`jamsim sweep`, docs/studies.md): the study file, its runs' points, seeds and draws; the
-# results file, its manifest, resume, selections, merge and the executor.
+# results file, its manifest, resume, selections, merge and the executor; each run's metrics (its summary and the theory's side).
 jamsim_library(jamsim_study app/study study/study.cpp study/study_file.cpp study/canonical.cpp
-               study/canonical_yaml.cpp study/metric_names.cpp study/run_seed.cpp
+               study/canonical_yaml.cpp study/run_seed.cpp
                study/draws.cpp study/run_plan.cpp study/check_study.cpp study/list_lengths.cpp
                study/run_list.cpp study/results_layout.cpp study/results_writer.cpp
                study/results_scan.cpp study/manifest.cpp study/selection.cpp study/merge.cpp
                study/executor.cpp study/stop_signals.cpp study/progress_line.cpp
-               study/study_runner.cpp study/input_error_at.cpp)
-target_link_libraries(jamsim_study PUBLIC jamsim_scenario jamsim_errors
-                      PRIVATE jamsim_run yaml-cpp Boost::boost nlohmann_json::nlohmann_json
+               study/study_runner.cpp study/input_error_at.cpp study/run_metrics.cpp)
+target_link_libraries(jamsim_study PUBLIC jamsim_scenario jamsim_errors jamsim_analyze
+                      PRIVATE jamsim_run fmt::fmt yaml-cpp Boost::boost nlohmann_json::nlohmann_json
                               Threads::Threads)
 # The draws' formula rounds after each operation (docs/studies.md); a fused multiply-add would not.
 set_source_files_properties(study/draws.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
