@@ -34,7 +34,7 @@ std::vector<std::pair<std::string, const char*>> contradictions(const Analysis& 
 int analyze(const AnalyzeCommand& cmd, std::ostream& out, std::ostream& err) {
   Scenario s;
   try {
-    s = load_scenario(cmd.scenario);
+    s = load_scenario(cmd.scenario, cmd.overrides);
   } catch (const InputError& e) {
     err << e.what() << "\n";
     return exit_status(e);

@@ -10,6 +10,9 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
+
+#include "app/scenario/override.hpp"
 
 namespace jamsim {
 
@@ -17,6 +20,7 @@ struct AnalyzeCommand {
   std::string scenario;
   std::string trace;  // empty: analyse the scenario alone
   bool json = false;  // a stable JSON document (docs/analysis.md) instead of the human report
+  std::vector<Override> overrides;  // --set, applied to the scenario as `jamsim run` does
 };
 
 // 0 ok; 2 bad input (the scenario does not load, the trace is unreadable, malformed or was

@@ -108,7 +108,7 @@ int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err) {
   Scenario scenario;
   Step steps = 0;
   try {
-    scenario = load_scenario(cmd.scenario);
+    scenario = load_scenario(cmd.scenario, cmd.overrides);
     if (cmd.steps && *cmd.steps < 1) {
       err << "--steps: must be at least 1 (got " << *cmd.steps << ")\n";
       return kExitBadInput;
@@ -217,8 +217,13 @@ int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err) {
 }
 
 int validate_command(const std::string& path, std::ostream& out, std::ostream& err) {
+  return validate_command(path, {}, out, err);
+}
+
+int validate_command(const std::string& path, const std::vector<Override>& overrides,
+                     std::ostream& out, std::ostream& err) {
   try {
-    const Scenario s = load_scenario(path);
+    const Scenario s = load_scenario(path, overrides);
     check_runnable(s, s.steps);
     const GameSpec& g = *s.game;
     out << fmt::format("{}: ok: {} agents, {} edges, d = {}, {} steps, {} mode\n", path,

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/errors/exit_status.hpp"
+#include "app/scenario/override.hpp"
 #include "sim/step.hpp"
 
 namespace jamsim {
@@ -22,10 +23,13 @@ struct RunCommand {
   bool timings = false;
   int verbosity = 0;  // -1 quiet, 0 normal, 1 verbose
   std::string command_line;
+  std::vector<Override> overrides;  // --set, in order
 };
 int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err);
 
 int validate_command(const std::string& scenario, std::ostream& out, std::ostream& err);
+int validate_command(const std::string& scenario, const std::vector<Override>& overrides,
+                     std::ostream& out, std::ostream& err);
 
 struct TraceCommand {
   std::string file;

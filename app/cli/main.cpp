@@ -5,9 +5,11 @@
 #include <cstdlib>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "app/analyze/analyze.hpp"
 #include "app/cli/commands.hpp"
+#include "app/scenario/overrides.hpp"
 #include "app/version.hpp"
 
 namespace {
@@ -54,10 +56,15 @@ int main(int argc, char** argv) {
                     "record wall time of each decision (traces then differ)");
   run_cmd->add_flag("-q,--quiet", quiet, "print nothing but errors");
   run_cmd->add_flag("-v,--verbose", verbose, "print more");
+  const char* set_help = "set a scenario key: KEY=VALUE, VALUE in YAML (repeatable)";
+  std::vector<std::string> run_sets;
+  run_cmd->add_option("--set", run_sets, set_help)->allow_extra_args(false);
 
   std::string validate_path;
+  std::vector<std::string> validate_sets;
   auto* validate_cmd = app.add_subcommand("validate", "check a scenario without running it");
   validate_cmd->add_option("scenario", validate_path, "scenario YAML file")->required();
+  validate_cmd->add_option("--set", validate_sets, set_help)->allow_extra_args(false);
 
   jamsim::TraceCommand trace;
   std::int64_t from = 0;
@@ -79,6 +86,8 @@ int main(int argc, char** argv) {
   analyze_cmd->add_option("scenario", analyze.scenario, "scenario YAML file")->required();
   analyze_cmd->add_option("--trace", analyze.trace, "trace of a run of this scenario (JSON Lines)");
   analyze_cmd->add_flag("--json", analyze.json, "print a JSON document instead of the report");
+  std::vector<std::string> analyze_sets;
+  analyze_cmd->add_option("--set", analyze_sets, set_help)->allow_extra_args(false);
 
   try {
     app.parse(argc, argv);
@@ -93,21 +102,32 @@ int main(int argc, char** argv) {
     std::cerr << "jamsim: standard output: cannot write\n";
     return jamsim::kExitInternal;
   };
+  // A bad --set is refused (InputError: status 2) before any command reads or writes a file.
+  const auto overrides = [](const std::vector<std::string>& sets) {
+    std::vector<jamsim::Override> out;
+    for (const std::string& s : sets) out.push_back(jamsim::parse_set_argument(s));
+    return out;
+  };
   try {
     if (*run_cmd) {
+      run.overrides = overrides(run_sets);
       if (*steps_opt) run.steps = steps;
       run.verbosity = quiet ? -1 : (verbose ? 1 : 0);
       return printed(jamsim::run_command(run, std::cout, std::cerr));
     }
     if (*validate_cmd)
-      return printed(jamsim::validate_command(validate_path, std::cout, std::cerr));
+      return printed(
+          jamsim::validate_command(validate_path, overrides(validate_sets), std::cout, std::cerr));
     if (*trace_cmd) {
       if (*player_opt) trace.player = player;
       if (*from_opt) trace.from = from;
       if (*to_opt) trace.to = to;
       return printed(jamsim::trace_command(trace, std::cout, std::cerr));
     }
-    if (*analyze_cmd) return printed(jamsim::analyze_command(analyze, std::cout, std::cerr));
+    if (*analyze_cmd) {
+      analyze.overrides = overrides(analyze_sets);
+      return printed(jamsim::analyze_command(analyze, std::cout, std::cerr));
+    }
   } catch (const jamsim::Error& e) {
     // An error a command did not report itself still gets the status its kind maps to.
     std::cerr << "jamsim: " << e.what() << "\n";

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "agents/consensus.hpp"
+#include "app/scenario/override.hpp"
 #include "players/game_spec.hpp"
 #include "players/search/planner_options.hpp"
 
@@ -67,12 +68,19 @@ struct Scenario {
   PlannerConfig planner;
   SummaryConfig summary;
   std::vector<std::string> warnings;  // e.g. kappa < rho, strong cost <= normal cost
+  // Applied to the file's YAML before it was read, in order (docs/scenario.md, "Overrides");
+  // `text` stays the file's own bytes.
+  std::vector<Override> overrides;
 
   const PlayerConfig& player(Role r) const { return r == Role::attacker ? attacker : defender; }
 };
 
-// Both throw InputError (file, line, column, key) on any problem; nothing is half-loaded.
+// Both throw InputError (file, line, column, key) on any problem; nothing is half-loaded. With
+// overrides, an error about a value an override gave is located at the override's origin.
 Scenario load_scenario(const std::string& path);
 Scenario parse_scenario(const std::string& text, const std::string& path);
+Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides);
+Scenario parse_scenario(const std::string& text, const std::string& path,
+                        const std::vector<Override>& overrides);
 
 }  // namespace jamsim

@@ -43,9 +43,12 @@ const char* to_string(ExternalPeerConfig::Fallback fallback) {
 }
 namespace scenario_detail {
 
-ScenarioParser::ScenarioParser(const std::string& text, const std::string& path) : r_(path) {
+ScenarioParser::ScenarioParser(const std::string& text, const std::string& path,
+                               const std::vector<Override>& overrides)
+    : r_(path) {
   out_.path = path;
   out_.text = text;
+  out_.overrides = overrides;
 }
 
 Scenario ScenarioParser::parse() {
@@ -70,16 +73,24 @@ Scenario ScenarioParser::parse() {
   return std::move(out_);
 }
 
-Val ScenarioParser::load_root() {
-  const std::optional<Val> doc = r_.document(out_.text, "a scenario file");
+Val scenario_root(const Reader& r, const std::string& text) {
+  const std::optional<Val> doc = r.document(text, "a scenario file");
   if (!doc)
-    r_.fail(YAML::Mark::null_mark(), "",
-            "the scenario is empty: expected a map with name, steps, network, attacker and "
-            "defender");
+    r.fail(YAML::Mark::null_mark(), "",
+           "the scenario is empty: expected a map with name, steps, network, attacker and "
+           "defender");
   const Val& root = *doc;
   if (!root.node.IsMap())
-    r_.fail(root, "the top level must be a map of keys (name, steps, network, ...), got " +
-                      describe(root.node));
+    r.fail(root,
+           "the top level must be a map of keys (name, steps, network, ...), got " +
+               describe(root.node),
+           InputProblem::wrong_type);
+  return root;
+}
+
+Val ScenarioParser::load_root() {
+  Val root = scenario_root(r_, out_.text);
+  if (!out_.overrides.empty()) root.node = apply_overrides(r_, root, out_.overrides);
   return root;
 }
 
@@ -352,7 +363,16 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
   return scenario_detail::ScenarioParser(text, path).parse();
 }
 
+Scenario parse_scenario(const std::string& text, const std::string& path,
+                        const std::vector<Override>& overrides) {
+  return scenario_detail::ScenarioParser(text, path, overrides).parse();
+}
+
 Scenario load_scenario(const std::string& path) {
+  return load_scenario(path, {});
+}
+
+Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
   auto unreadable = [&](const char* fallback) {
     const int err = errno;
     return InputError(
@@ -371,7 +391,7 @@ Scenario load_scenario(const std::string& path) {
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) throw unreadable("a read failed");
   text.resize(static_cast<std::size_t>(in.gcount()));
-  return parse_scenario(text, path);
+  return parse_scenario(text, path, overrides);
 }
 
 }  // namespace jamsim

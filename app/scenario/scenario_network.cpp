@@ -32,14 +32,17 @@ std::string ScenarioParser::edge_label(int e) const {
 
 // An agent by index, or by name when the agents were named.
 int ScenarioParser::agent_ref(const Val& v) const {
-  if (!v.node.IsScalar()) r_.fail(v, "expected an agent index or name, got " + describe(v.node));
+  if (!v.node.IsScalar())
+    r_.fail(v, "expected an agent index or name, got " + describe(v.node),
+            InputProblem::wrong_type);
   const std::string& s = r_.scalar(v);
   // Names are never numbers (parse_agents), so anything numeric here is meant as an index and
   // integer() explains what is wrong with it (quotes, a fraction).
   double ignored = 0.0;
   if (parse_double(s, ignored) != NumParse::not_number) {
     if (!is_int_literal(s) && v.node.Tag() != "!")
-      r_.fail(v, "expected an agent index (an integer) or name, got " + clip(s));
+      r_.fail(v, "expected an agent index (an integer) or name, got " + clip(s),
+              InputProblem::wrong_type);
     const std::int64_t i = r_.integer(v);
     if (i < 0 || i >= n())
       r_.fail(v, "agent index " + format_number(i) + " is out of range: the network has " +
@@ -74,7 +77,8 @@ void ScenarioParser::parse_agents(const Val& v) {
     return;
   }
   if (!v.node.IsSequence())
-    r_.fail(v, "expected an agent count or a list of agent names, got " + describe(v.node));
+    r_.fail(v, "expected an agent count or a list of agent names, got " + describe(v.node),
+            InputProblem::wrong_type);
   const std::vector<Val> names = r_.items(v);
   if (names.empty()) r_.fail(v, "the list of agent names is empty (at least one agent)");
   for (const Val& item : names) {
@@ -102,7 +106,8 @@ void ScenarioParser::parse_edges(const Val& v) {
   for (std::size_t e = 0; e < items.size(); ++e) {
     const Val& item = items[e];
     if (!item.node.IsSequence())
-      r_.fail(item, "an edge is a list of two agents, got " + describe(item.node));
+      r_.fail(item, "an edge is a list of two agents, got " + describe(item.node),
+              InputProblem::wrong_type);
     const std::vector<Val> ends = r_.items(item);
     if (ends.size() != 2)
       r_.fail(item,
@@ -122,7 +127,8 @@ void ScenarioParser::parse_edges(const Val& v) {
 std::vector<double> ScenarioParser::parse_weights(const Val& v) const {
   if (v.node.IsScalar()) return std::vector<double>(static_cast<std::size_t>(m()), r_.positive(v));
   if (!v.node.IsSequence())
-    r_.fail(v, "expected a number or a list of one number per edge, got " + describe(v.node));
+    r_.fail(v, "expected a number or a list of one number per edge, got " + describe(v.node),
+            InputProblem::wrong_type);
   const std::vector<Val> items = r_.items(v);
   if (items.size() != static_cast<std::size_t>(m()))
     r_.fail(v, "expected one weight per edge: got " + std::to_string(items.size()) +
@@ -143,13 +149,15 @@ void ScenarioParser::parse_x0(const Val& v) {
     for (int i = 0; i < n(); ++i) {
       const Val& row = rows[static_cast<std::size_t>(i)];
       if (!row.node.IsScalar())
-        r_.fail(row, "expected a number, as in " + first.path + ", got " + describe(row.node));
+        r_.fail(row, "expected a number, as in " + first.path + ", got " + describe(row.node),
+                InputProblem::wrong_type);
       out_.x0(i, 0) = r_.number(row);
     }
     return;
   }
   if (!first.node.IsSequence())
-    r_.fail(first, "expected a number or a list of numbers, got " + describe(first.node));
+    r_.fail(first, "expected a number or a list of numbers, got " + describe(first.node),
+            InputProblem::wrong_type);
   const std::size_t d = first.node.size();
   if (d == 0) r_.fail(first, "a state needs at least one coordinate");
   r_.charge(v,
@@ -158,8 +166,10 @@ void ScenarioParser::parse_x0(const Val& v) {
   for (int i = 0; i < n(); ++i) {
     const Val& row = rows[static_cast<std::size_t>(i)];
     if (!row.node.IsSequence())
-      r_.fail(row, "expected a list of " + std::to_string(d) + " numbers, as in " + first.path +
-                       ", got " + describe(row.node));
+      r_.fail(row,
+              "expected a list of " + std::to_string(d) + " numbers, as in " + first.path +
+                  ", got " + describe(row.node),
+              InputProblem::wrong_type);
     const std::vector<Val> coords = r_.items(row);
     if (coords.size() != d)
       r_.fail(row, "expected " + std::to_string(d) + " numbers (the dimension of " + first.path +

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "app/scenario/endpoint.hpp"
+#include "app/scenario/override.hpp"
 #include "app/scenario/scenario.hpp"
 #include "app/scenario/yaml_reader.hpp"
 #include "players/action_check.hpp"
@@ -57,9 +58,15 @@ struct OverflowKeys {
   std::vector<Val> costs;
 };
 
+// The root of a scenario file: its one document, a map; the overrides applied to it
+// (scenario_overrides.cpp), each attributed in `r` to its origin.
+Val scenario_root(const Reader& r, const std::string& text);
+YAML::Node apply_overrides(Reader& r, const Val& root, const std::vector<Override>& overrides);
+
 class ScenarioParser {
  public:
-  ScenarioParser(const std::string& text, const std::string& path);
+  ScenarioParser(const std::string& text, const std::string& path,
+                 const std::vector<Override>& overrides = {});
 
   Scenario parse();
 

@@ -125,8 +125,6 @@ std::string describe(const YAML::Node& n) {
   return "nothing (an empty value)";
 }
 
-namespace {
-
 std::string utf8_problem(const std::string& s) {
   const std::size_t at = first_invalid_utf8(s);
   char buf[96];
@@ -135,18 +133,49 @@ std::string utf8_problem(const std::string& s) {
   return buf + clip(s) + "\")";
 }
 
+namespace {
+
+// `path` is `prefix` or lies below it: a key under it ("prefix.key") or an item ("prefix[2]").
+bool holds(const std::string& prefix, const std::string& path) {
+  if (path.compare(0, prefix.size(), prefix) != 0) return false;
+  return path.size() == prefix.size() || path[prefix.size()] == '.' || path[prefix.size()] == '[';
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
 // Reader
 
-void Reader::fail(const YAML::Mark& m, const std::string& path, const std::string& message) const {
+void Reader::fail(const YAML::Mark& m, const std::string& path, const std::string& message,
+                  InputProblem problem) const {
+  for (auto it = origins_.rbegin(); it != origins_.rend(); ++it)
+    if (holds(it->first, path)) throw InputError(it->second, 0, 0, path, message, problem);
   const bool known = !m.is_null() && m.line >= 0;
-  throw InputError(file_, known ? m.line + 1 : 0, known ? m.column + 1 : 0, path, message);
+  throw InputError(file_, known ? m.line + 1 : 0, known ? m.column + 1 : 0, path, message, problem);
 }
 
-void Reader::fail(const Val& v, const std::string& message) const {
-  fail(v.mark, v.path, message);
+void Reader::fail(const Val& v, const std::string& message, InputProblem problem) const {
+  fail(v.mark, v.path, message, problem);
+}
+
+void Reader::attribute(const std::string& path, const std::string& origin) {
+  origins_.emplace_back(path, origin);
+}
+
+void Reader::admit(std::size_t bytes) {
+  bytes_ += bytes;
+  budget_ += 2 * bytes + 1024;
+}
+
+void Reader::keep_mark(const YAML::Node& copy, const YAML::Mark& original) {
+  marks_.emplace_back(copy, original);
+}
+
+YAML::Mark Reader::mark_of(const YAML::Node& n) const {
+  if (!n.Mark().is_null()) return n.Mark();
+  for (const auto& [copy, mark] : marks_)
+    if (copy.is(n)) return mark;
+  return n.Mark();
 }
 
 void Reader::missing(const Val& parent, const std::string& key, const std::string& why) const {
@@ -166,7 +195,9 @@ Fields Reader::fields(const Val& v, std::initializer_list<const char*> known) co
 }
 
 std::vector<Val> Reader::items(const Val& v, const char* what) const {
-  if (!v.node.IsSequence()) fail(v, std::string("expected ") + what + ", got " + describe(v.node));
+  if (!v.node.IsSequence())
+    fail(v, std::string("expected ") + what + ", got " + describe(v.node),
+         InputProblem::wrong_type);
   charge(v, v.node.size());
   std::vector<Val> out;
   std::size_t i = 0;
@@ -180,12 +211,13 @@ std::vector<Val> Reader::items(const Val& v, const char* what) const {
 
 const std::string& Reader::scalar(const Val& v) const {
   const std::string& s = v.node.Scalar();
-  if (!is_valid_utf8(s)) fail(v, "the value " + utf8_problem(s));
+  if (!is_valid_utf8(s)) fail(v, "the value " + utf8_problem(s), InputProblem::syntax);
   return s;
 }
 
 std::string Reader::text(const Val& v) const {
-  if (!v.node.IsScalar()) fail(v, "expected a string, got " + describe(v.node));
+  if (!v.node.IsScalar())
+    fail(v, "expected a string, got " + describe(v.node), InputProblem::wrong_type);
   return scalar(v);
 }
 
@@ -194,17 +226,20 @@ std::string Reader::word(const Val& v, const std::vector<std::string>& options) 
   if (std::find(options.begin(), options.end(), s) != options.end()) return s;
   std::string msg = "expected one of " + join(options) + ", got '" + clip(s) + "'";
   if (const auto near = closest(s, options)) msg += " (did you mean '" + *near + "'?)";
-  fail(v, msg);
+  fail(v, msg, InputProblem::wrong_type);
 }
 
 double Reader::number(const Val& v) const {
-  if (!v.node.IsScalar()) fail(v, "expected a number, got " + describe(v.node));
+  if (!v.node.IsScalar())
+    fail(v, "expected a number, got " + describe(v.node), InputProblem::wrong_type);
   const std::string& s = scalar(v);
   double out = 0.0;
   const NumParse r = parse_double(s, out);
   if (v.node.Tag() == "!")
-    fail(v, "expected a number, got " + describe(v.node) +
-                (r == NumParse::not_number ? "" : " (numbers are written without quotes)"));
+    fail(v,
+         "expected a number, got " + describe(v.node) +
+             (r == NumParse::not_number ? "" : " (numbers are written without quotes)"),
+         InputProblem::wrong_type);
   switch (r) {
     case NumParse::ok:
       return out;
@@ -215,15 +250,18 @@ double Reader::number(const Val& v) const {
     case NumParse::not_number:
       break;
   }
-  fail(v, "expected a number, got the string '" + clip(s) + "'");
+  fail(v, "expected a number, got the string '" + clip(s) + "'", InputProblem::wrong_type);
 }
 
 std::int64_t Reader::integer(const Val& v) const {
-  if (!v.node.IsScalar()) fail(v, "expected an integer, got " + describe(v.node));
+  if (!v.node.IsScalar())
+    fail(v, "expected an integer, got " + describe(v.node), InputProblem::wrong_type);
   const std::string& s = scalar(v);
   if (v.node.Tag() == "!")
-    fail(v, "expected an integer, got " + describe(v.node) +
-                (is_int_literal(s) ? " (numbers are written without quotes)" : ""));
+    fail(v,
+         "expected an integer, got " + describe(v.node) +
+             (is_int_literal(s) ? " (numbers are written without quotes)" : ""),
+         InputProblem::wrong_type);
   if (is_int_literal(s)) {
     std::string_view body = s;
     if (body[0] == '+') body.remove_prefix(1);
@@ -235,8 +273,8 @@ std::int64_t Reader::integer(const Val& v) const {
   }
   double ignored = 0.0;
   if (parse_double(s, ignored) != NumParse::not_number)
-    fail(v, "expected an integer, got " + clip(s));
-  fail(v, "expected an integer, got the string '" + clip(s) + "'");
+    fail(v, "expected an integer, got " + clip(s), InputProblem::wrong_type);
+  fail(v, "expected an integer, got the string '" + clip(s) + "'", InputProblem::wrong_type);
 }
 
 double Reader::positive(const Val& v) const {
@@ -354,24 +392,25 @@ std::optional<Val> Reader::document(const std::string& text, const std::string& 
       const std::size_t bom = text.rfind("\xef\xbb\xbf", 0) == 0 ? 3 : 0;
       const auto pos = static_cast<std::size_t>(at.pos) + bom;
       const std::string token = pos < text.size() ? clip(text.substr(pos, 1)) : "?";
-      fail(at, "",
-           "YAML syntax error: unexpected '" + token + "' (nothing can start with it here)");
+      fail(at, "", "YAML syntax error: unexpected '" + token + "' (nothing can start with it here)",
+           InputProblem::syntax);
     }
   } catch (const YAML::ParserException& e) {
-    fail(e.mark, "", "YAML syntax error: " + e.msg);
+    fail(e.mark, "", "YAML syntax error: " + e.msg, InputProblem::syntax);
   } catch (const YAML::Exception& e) {
-    fail(e.mark, "", "YAML error: " + e.msg);
+    fail(e.mark, "", "YAML error: " + e.msg, InputProblem::syntax);
   }
   if (scan.docs().empty() || scan.docs().front().root_is_null) return std::nullopt;
   if (scan.docs().size() > 1)
     fail(scan.docs()[1].root, "",
-         what + " holds one YAML document, this one has " + std::to_string(scan.docs().size()));
+         what + " holds one YAML document, this one has " + std::to_string(scan.docs().size()),
+         InputProblem::syntax);
   // The scan has parsed the whole stream, so this second parse of the first document succeeds.
   YAML::Node root;
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    fail(e.mark, "", "YAML error: " + e.msg);
+    fail(e.mark, "", "YAML error: " + e.msg, InputProblem::syntax);
   }
   const YAML::Mark m = root.Mark();
   return Val{root, m, m, ""};
@@ -382,32 +421,37 @@ std::optional<Val> Reader::document(const std::string& text, const std::string& 
 
 Fields::Fields(const Reader& r, Val self, std::initializer_list<const char*> known)
     : reader_(&r), self_(std::move(self)) {
-  if (!self_.node.IsMap()) r.fail(self_, "expected a map, got " + describe(self_.node));
+  if (!self_.node.IsMap())
+    r.fail(self_, "expected a map, got " + describe(self_.node), InputProblem::wrong_type);
   r.charge(self_, self_.node.size());
   std::vector<std::string> known_keys(known.begin(), known.end());
   // Copies: yaml-cpp's iterators hand out proxies, so references into them would dangle.
   for (const auto& kv : self_.node) {
     const YAML::Node key = kv.first;
     const YAML::Node value = kv.second;
-    if (!key.IsScalar()) r.fail(key.Mark(), self_.path, "keys must be plain strings");
+    if (!key.IsScalar())
+      r.fail(key.Mark(), self_.path, "keys must be plain strings", InputProblem::wrong_type);
     const std::string name = key.Scalar();
     if (!is_valid_utf8(name))
-      r.fail(key.Mark(), child_path(self_.path, clip(name)), "the key " + utf8_problem(name));
+      r.fail(key.Mark(), child_path(self_.path, clip(name)), "the key " + utf8_problem(name),
+             InputProblem::syntax);
     const std::string path = child_path(self_.path, name);
     for (const Val& prior : entries_)
       if (prior.path == path)
         r.fail(
             key.Mark(), path,
-            "duplicate key (first given at line " + std::to_string(prior.key_mark.line + 1) + ")");
+            "duplicate key (first given at line " + std::to_string(prior.key_mark.line + 1) + ")",
+            InputProblem::syntax);
     if (std::find(known_keys.begin(), known_keys.end(), name) == known_keys.end()) {
       std::string msg = "unknown key";
       if (const auto near = closest(name, known_keys))
         msg += " (did you mean '" + *near + "'?)";
       else
         msg += " (expected one of: " + join(known_keys) + ")";
-      r.fail(key.Mark(), child_path(self_.path, clip(name)), msg);
+      r.fail(key.Mark(), child_path(self_.path, clip(name)), msg, InputProblem::unknown_key);
     }
-    entries_.push_back(Val{value, value.IsNull() ? key.Mark() : value.Mark(), key.Mark(), path});
+    entries_.push_back(
+        Val{value, value.IsNull() ? key.Mark() : r.mark_of(value), key.Mark(), path});
     names_.push_back(name);
   }
 }

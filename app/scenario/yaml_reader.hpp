@@ -12,7 +12,10 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
+
+#include "app/errors/input_error.hpp"
 
 namespace jamsim::yaml {
 
@@ -46,6 +49,8 @@ struct Val {
 std::string child_path(const std::string& base, const std::string& key);
 std::string item_path(const std::string& base, std::size_t i);
 std::string describe(const YAML::Node& n);
+// Why a string is not UTF-8: "is not valid UTF-8 (byte 0xff at byte 3 of "...")".
+std::string utf8_problem(const std::string& s);
 
 class Fields;
 
@@ -57,9 +62,12 @@ class Reader {
   // kind of file in the message for a second document ("a scenario file").
   std::optional<Val> document(const std::string& text, const std::string& what) const;
 
-  [[noreturn]] void fail(const YAML::Mark& m, const std::string& path,
-                         const std::string& message) const;
-  [[noreturn]] void fail(const Val& v, const std::string& message) const;
+  // An error at `path` is located at the origin of the last subtree given to attribute() that
+  // holds it, and at the mark in this reader's file otherwise.
+  [[noreturn]] void fail(const YAML::Mark& m, const std::string& path, const std::string& message,
+                         InputProblem problem = InputProblem::bad_value) const;
+  [[noreturn]] void fail(const Val& v, const std::string& message,
+                         InputProblem problem = InputProblem::bad_value) const;
   [[noreturn]] void missing(const Val& parent, const std::string& key,
                             const std::string& why = "") const;
 
@@ -67,6 +75,15 @@ class Reader {
   // at least a byte of text unless an alias repeats it), so aliases cannot make the grammar's
   // work or memory grow beyond a multiple of the file's size.
   void charge(const Val& v, std::size_t count) const;
+
+  // Values written outside the file and put into its tree (a scenario's overrides): the subtree
+  // at `path` (a key path, its items and keys below it) came from `origin`, which is the location
+  // of every error about it; `bytes` of text more join the document's budget.
+  void attribute(const std::string& path, const std::string& origin);
+  void admit(std::size_t bytes);
+  // A map rebuilt from one of the file's keeps that map's mark (yaml-cpp cannot set one).
+  void keep_mark(const YAML::Node& copy, const YAML::Mark& original);
+  YAML::Mark mark_of(const YAML::Node& n) const;
 
   Fields fields(const Val& v, std::initializer_list<const char*> known) const;
   std::vector<Val> items(const Val& v, const char* what = "a list") const;
@@ -86,8 +103,10 @@ class Reader {
 
  private:
   std::string file_;
-  mutable std::size_t bytes_ = 0;   // of the document (set by document())
-  mutable std::size_t budget_ = 0;  // values still allowed
+  mutable std::size_t bytes_ = 0;                             // of the document (set by document())
+  mutable std::size_t budget_ = 0;                            // values still allowed
+  std::vector<std::pair<std::string, std::string>> origins_;  // (path, origin), in order given
+  std::vector<std::pair<YAML::Node, YAML::Mark>> marks_;
 };
 
 // The keys of one YAML map, checked against the keys this level knows: each key UTF-8, given

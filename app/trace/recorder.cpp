@@ -85,6 +85,14 @@ void Recorder::write_header() {
   j["scenario_path"] = escape_invalid_utf8(scenario_.path);
   j["scenario_sha1"] = sha1_hex(scenario_.text);
   j["command"] = escape_invalid_utf8(header_.command);
+  // Only when there are some, so that a trace of the file alone is what it always was.
+  if (!scenario_.overrides.empty()) {
+    Json list = Json::array();
+    for (const Override& o : scenario_.overrides)
+      list.push_back(
+          {{"key", escape_invalid_utf8(o.key)}, {"value", escape_invalid_utf8(o.value)}});
+    j["overrides"] = list;
+  }
   j["steps"] = steps_;
   j["agents"] = g.graph.agents();
   j["edges"] = Json::array();
