@@ -55,7 +55,7 @@ TEST(SetOption, RunWithABadOverrideWritesNothingAndExitsTwo) {
   std::ostringstream out, err;
   EXPECT_EQ(run_command(cmd, out, err), kExitBadInput);
   EXPECT_EQ(err.str(), "--set attacker.period=0: attacker.period: must be >= 1, got 0\n");
-  EXPECT_TRUE(dir.names().empty());
+  EXPECT_TRUE(dir.entries().empty());
 }
 
 TEST(SetOption, ValidateAppliesTheOverrides) {
@@ -96,7 +96,7 @@ fs::path jamsim_command() {
 
 int run_jamsim(const TempDir& dir, const std::string& args, std::string& err) {
   std::string command = "cd '";
-  command += dir.file("");
+  command += dir.path();
   command += "' && '";
   command += jamsim_command().string();
   command += "' ";
@@ -130,7 +130,7 @@ TEST(SetOption, CommandLineTakesRepeatedSetsAndRefusesAMalformedOne) {
   EXPECT_EQ(run_jamsim(dir, "analyze '" + kCase1 + "' --set attacker.period=0", err),
             kExitBadInput);
   EXPECT_THAT(err, HasSubstr("--set attacker.period=0: attacker.period: must be >= 1"));
-  EXPECT_TRUE(dir.names().empty());
+  EXPECT_TRUE(dir.entries().empty());
 }
 
 }  // namespace

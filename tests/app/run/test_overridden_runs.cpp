@@ -40,7 +40,7 @@ TEST(OverriddenRuns, TraceHeaderRecordsTheOverrides) {
 TEST(OverriddenRuns, TraceHeaderWithoutOverridesHasNoOverridesField) {
   const test::TraceRun run = run_in_memory(load_scenario(kScenarios + "scripted-waste.yaml"));
   EXPECT_FALSE(run.events.at(0).contains("overrides"));
-  EXPECT_EQ(run.lines.at(0).find("overrides"), std::string::npos);
+  EXPECT_EQ(run.lines.at(0).find("\"overrides\":"), std::string::npos);
 }
 
 TEST(OverriddenRuns, ResolvedTextRunsToTheSameTraceAsTheOverriddenScenario) {
