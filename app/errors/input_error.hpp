@@ -8,11 +8,15 @@
 
 namespace jamsim {
 
-// What kind of mistake an InputError reports, for callers that treat some differently (a study
-// refuses a key path the scenario does not have or a value of the wrong type for its key, and
-// leaves a value out of range to the run): the YAML itself, a key the schema does not have, a
-// value of the wrong type for its key, or a value of the right type that is not allowed.
-enum class InputProblem { syntax, unknown_key, wrong_type, bad_value };
+// What kind of mistake the input holds, for callers that treat them differently: a study tells a
+// value of the wrong type in its own file (syntax, unknown_key, wrong_type) from a point whose
+// resolved scenario breaks a range or cross-key rule (bad_value), an invalid run.
+enum class InputProblem {
+  syntax,       // not readable YAML (or not UTF-8, or a key given twice)
+  unknown_key,  // a key the schema does not have
+  wrong_type,   // not a number, not an integer, not a list or map, not a word of the set, ...
+  bad_value,    // the right type, but out of range or against another key
+};
 
 class InputError : public Error {
  public:
@@ -38,7 +42,14 @@ class InputError : public Error {
   static std::string format(const std::string& file, int line, int column, const std::string& key,
                             const std::string& message) {
     std::string out = file;
-    if (line > 0) out += ":" + std::to_string(line) + ":" + std::to_string(column);
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on ":" + std::to_string(...)
+    // once the line is a known constant.
+    if (line > 0) {
+      out += ':';
+      out += std::to_string(line);
+      out += ':';
+      out += std::to_string(column);
+    }
     out += ": ";
     if (!key.empty()) out += key + ": ";
     return out + message;
