@@ -17,13 +17,25 @@ const char* to_string(JamLevel level) {
   return "?";
 }
 
-LinkModel::LinkModel(Kind kind, int edges, SinrParams params)
-    : kind_(kind), edges_(edges), params_(std::move(params)) {
-  tabulate();
+const LinkModel::Kind LinkModel::Kind::binary{"binary"};
+const LinkModel::Kind LinkModel::Kind::sinr{"sinr"};
+
+LinkModel::LinkModel(Kind kind, Physics physics, int edges, SinrParams params)
+    : kind_(kind), physics_(physics), edges_(edges), params_(std::move(params)) {
+  if (physics_ != Physics::table)
+    tabulate([this](int e, JamLevel level, bool boosted) { return is_up(e, level, boosted); });
 }
 
 LinkModel LinkModel::binary(int edges) {
-  return LinkModel(Kind::binary, edges, SinrParams{});
+  return LinkModel(Kind::binary, Physics::nominal, edges, SinrParams{});
+}
+
+LinkModel LinkModel::tabulated(Kind kind, int edges, const UpRule& up) {
+  if (edges > kMaxMaskBits)
+    throw std::invalid_argument("a tabulated link model holds at most 64 edges");
+  LinkModel model(kind, Physics::table, edges, SinrParams{});
+  model.tabulate(up);
+  return model;
 }
 
 LinkModel LinkModel::sinr(const SinrParams& params, int edges) {
@@ -39,11 +51,11 @@ LinkModel LinkModel::sinr(const SinrParams& params, int edges) {
     for (double g : *list)
       if (!positive(g)) throw std::invalid_argument("gains must be positive and finite");
   }
-  return LinkModel(Kind::sinr, edges, params);
+  return LinkModel(Kind::sinr, Physics::sinr, edges, params);
 }
 
 double LinkModel::jam_power(JamLevel level) const {
-  if (kind_ == Kind::binary) return static_cast<double>(level);  // nominal units: 0, 1, 2
+  if (physics_ != Physics::sinr) return static_cast<double>(level);  // nominal units: 0, 1, 2
   switch (level) {
     case JamLevel::none:
       return 0.0;
@@ -56,12 +68,12 @@ double LinkModel::jam_power(JamLevel level) const {
 }
 
 double LinkModel::tx_power(bool boosted) const {
-  if (kind_ == Kind::binary) return boosted ? 2.0 : 1.0;  // nominal units
+  if (physics_ != Physics::sinr) return boosted ? 2.0 : 1.0;  // nominal units
   return boosted ? params_.boost_power : params_.tx_power;
 }
 
 double LinkModel::sinr_of(int edge, JamLevel level, bool boosted) const {
-  if (kind_ == Kind::binary) return 0.0;
+  if (physics_ != Physics::sinr) return 0.0;
   const auto e = static_cast<std::size_t>(edge);
   const double g = params_.gains.empty() ? 1.0 : params_.gains[e];
   const double gj = params_.jam_gains.empty() ? 1.0 : params_.jam_gains[e];
@@ -69,18 +81,20 @@ double LinkModel::sinr_of(int edge, JamLevel level, bool boosted) const {
 }
 
 bool LinkModel::is_up(int edge, JamLevel level, bool boosted) const {
-  if (kind_ == Kind::binary) {
+  if (physics_ == Physics::nominal) {
     return level == JamLevel::none || (level == JamLevel::normal && boosted);
   }
+  if (physics_ == Physics::table)
+    return (up_[static_cast<std::size_t>(level)][boosted ? 1 : 0] >> edge) & 1U;
   return sinr_of(edge, level, boosted) >= params_.threshold;
 }
 
-void LinkModel::tabulate() {
+void LinkModel::tabulate(const UpRule& up_at) {
   for (int level = 0; level < 3; ++level) {
     for (int b = 0; b < 2; ++b) {
       Mask up = 0;
       for (int e = 0; e < edges_; ++e)
-        if (is_up(e, static_cast<JamLevel>(level), b == 1)) up |= bit(e);
+        if (up_at(e, static_cast<JamLevel>(level), b == 1)) up |= bit(e);
       up_[static_cast<std::size_t>(level)][static_cast<std::size_t>(b)] = up;
     }
     recoverable_[static_cast<std::size_t>(level)] = ~up_[static_cast<std::size_t>(level)][0] &

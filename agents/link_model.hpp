@@ -4,7 +4,9 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "agents/mask.hpp"
@@ -31,16 +33,32 @@ struct SinrParams {
 
 class LinkModel {
  public:
-  enum class Kind { binary, sinr };
+  // Which model, by the name scenarios, traces and the protocol use. binary and sinr are built
+  // in; a model added elsewhere (app/scenario/link_models.hpp) names itself. The name is not
+  // copied: it must outlive every model of that kind (a literal, or a registry's entry).
+  class Kind {
+   public:
+    constexpr explicit Kind(const char* name) : name_(name) {}
+    static const Kind binary;
+    static const Kind sinr;
+    friend const char* to_string(Kind kind) { return kind.name_; }
+    friend bool operator==(Kind a, Kind b) { return std::string_view(a.name_) == b.name_; }
+
+   private:
+    const char* name_;
+  };
+  // Whether edge e is up at a jamming level, boosted or not: what a model added elsewhere gives.
+  using UpRule = std::function<bool(int edge, JamLevel level, bool boosted)>;
 
   // The paper's model: up iff not jammed, or normally jammed and boosted.
   static LinkModel binary(int edges);
   // Throws std::invalid_argument when the parameters are not positive and finite.
   static LinkModel sinr(const SinrParams& params, int edges);
+  // Any other model, tabulated once from its rule (at most 64 edges, as every mask holds);
+  // its powers are the binary model's nominal units. Throws std::invalid_argument past 64 edges.
+  static LinkModel tabulated(Kind kind, int edges, const UpRule& up);
 
   Kind kind() const { return kind_; }
-  // The name scenarios, traces and the protocol use: "binary" or "sinr".
-  friend const char* to_string(Kind kind) { return kind == Kind::sinr ? "sinr" : "binary"; }
   int edges() const { return edges_; }
   bool is_up(int edge, JamLevel level, bool boosted) const;
   // Down at this level without a boost, up with one: what a recovery can fix.
@@ -77,10 +95,14 @@ class LinkModel {
   const SinrParams& sinr_params() const { return params_; }
 
  private:
-  LinkModel(Kind kind, int edges, SinrParams params);
-  void tabulate();
+  // How is_up and the powers are computed: the paper's rule, the SINR formula, or the tables.
+  enum class Physics : unsigned char { nominal, sinr, table };
 
-  Kind kind_ = Kind::binary;
+  LinkModel(Kind kind, Physics physics, int edges, SinrParams params);
+  void tabulate(const UpRule& up);
+
+  Kind kind_;
+  Physics physics_ = Physics::nominal;
   int edges_ = 0;
   SinrParams params_;
   // up_[level][boosted]: the edges that are up at that level and boost.

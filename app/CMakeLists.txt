@@ -11,7 +11,8 @@ jamsim_library(jamsim_text app/text)
 
 jamsim_library(jamsim_scenario app/scenario scenario/yaml_reader.cpp scenario/scenario_loader.cpp
                scenario/scenario_network.cpp scenario/scenario_script.cpp
-               scenario/endpoint.cpp scenario/peer_token.cpp scenario/strategy_names.cpp)
+               scenario/endpoint.cpp scenario/peer_token.cpp scenario/strategies.cpp
+               scenario/link_models.cpp)
 target_link_libraries(jamsim_scenario PUBLIC jamsim_players jamsim_errors jamsim_text
                       PRIVATE yaml-cpp)
 

@@ -71,7 +71,7 @@ PlayerFacts player_facts(const Scenario& s, Role r) {
   const PlayerSpec& p = s.game->player(r);
   PlayerFacts f;
   f.strategy = to_string(s.player(r).strategy);
-  f.paper_player = s.player(r).strategy == StrategyKind::rolling_horizon;
+  f.paper_player = s.player(r).strategy == strategies().find("rolling-horizon");
   f.periodic = p.schedule.kind() == DecisionSchedule::Kind::periodic;
   f.period = f.periodic ? p.schedule.period() : 0;
   f.offset = f.periodic ? p.schedule.offset() : 0;

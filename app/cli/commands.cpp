@@ -237,7 +237,7 @@ int validate_command(const std::string& path, std::ostream& out, std::ostream& e
                   b.bytes > static_cast<double>(s.planner.memory_limit)
               ? ": may be refused when it is made"
               : "");
-    out << "  link model: " << (g.link.kind() == LinkModel::Kind::sinr ? "sinr" : "binary") << "\n";
+    out << "  link model: " << to_string(g.link.kind()) << "\n";
     for (const std::string& line : g.link.describe()) out << "    " << line << "\n";
     for (const std::string& w : s.warnings) err << path << ": warning: " << w << "\n";
     return kExitOk;

@@ -66,8 +66,7 @@ std::string welcome_line(const Scenario& s, Step steps, const std::string& role,
 }  // namespace
 
 bool CosimSession::needed(const Scenario& s) {
-  return s.attacker.strategy == StrategyKind::external ||
-         s.defender.strategy == StrategyKind::external ||
+  return s.attacker.strategy->traits.takes_peer || s.defender.strategy->traits.takes_peer ||
          s.dynamics == Scenario::Dynamics::external;
 }
 
@@ -87,7 +86,7 @@ CosimSession::CosimSession(const Scenario& s, Step steps) {
   };
   for (const Role r : {Role::attacker, Role::defender}) {
     const PlayerConfig& pc = s.player(r);
-    if (pc.strategy != StrategyKind::external) continue;
+    if (!pc.strategy->traits.takes_peer) continue;
     expect(to_string(r), pc.external, pc.external.on_error == ExternalPeerConfig::OnError::abort);
   }
   if (s.dynamics == Scenario::Dynamics::external) expect("swarm", s.swarm_peer, true);

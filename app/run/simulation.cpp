@@ -16,42 +16,26 @@
 #include "app/cosim/peer_link.hpp"
 #include "players/process/player_process.hpp"
 #include "players/search/rolling_horizon.hpp"
-#include "players/strategies/external_strategy.hpp"
-#include "players/strategies/scripted_strategy.hpp"
 
 namespace jamsim {
 namespace {
 
-// `session` is null when only checking a scenario: an external player then has no strategy yet.
+// From the player's registry entry. `session` is null when only checking a scenario: a player
+// played by a peer then has no strategy yet.
 std::unique_ptr<Strategy> make_strategy(const Scenario& s, Role role, CosimSession* session) {
-  const PlayerConfig& p = s.player(role);
-  switch (p.strategy) {
-    case StrategyKind::none:
-      return nullptr;
-    case StrategyKind::scripted:
-      return std::make_unique<ScriptedStrategy>(p.script);
-    case StrategyKind::rolling_horizon:
-      return std::make_unique<RollingHorizonStrategy>(s.planner);
-    case StrategyKind::external: {
-      if (session == nullptr) return nullptr;
-      ExternalStrategyOptions options;
-      options.reply_timeout = p.external.reply_timeout;
-      options.abort_on_error = p.external.on_error == ExternalPeerConfig::OnError::abort;
-      options.fallback_rolling_horizon =
-          p.external.fallback == ExternalPeerConfig::Fallback::rolling_horizon;
-      options.planner = s.planner;
-      return std::make_unique<ExternalStrategy>(
-          session->channel(to_string(role)), options,
-          [session](const FallbackNotice& f) { session->notice(f); });
-    }
+  const StrategyEntry& entry = *s.player(role).strategy;
+  StrategyContext context{s, role, nullptr, {}};
+  if (session != nullptr && entry.traits.takes_peer) {
+    context.channel = &session->channel(to_string(role));
+    context.notice = [session](const FallbackNotice& f) { session->notice(f); };
   }
-  return nullptr;
+  return entry.make(context);
 }
 
-// A rolling-horizon player, or an external one that may fall back to the planner.
+// A player that plans, or one played by a peer that may fall back to the planner.
 bool may_plan(const PlayerConfig& p) {
-  return p.strategy == StrategyKind::rolling_horizon ||
-         (p.strategy == StrategyKind::external &&
+  return p.strategy->traits.needs_horizon ||
+         (p.strategy->traits.takes_peer &&
           p.external.on_error == ExternalPeerConfig::OnError::fallback &&
           p.external.fallback == ExternalPeerConfig::Fallback::rolling_horizon);
 }
@@ -137,7 +121,7 @@ void check_runnable(const Scenario& s, Step steps) {
     }
   }
   for (const Role role : {Role::attacker, Role::defender}) {
-    if (s.player(role).strategy == StrategyKind::external) {
+    if (s.player(role).strategy->traits.takes_peer) {
       try {
         (void)PeerEndpoint::parse(s.player(role).external.endpoint);
       } catch (const std::invalid_argument& e) {
@@ -186,9 +170,9 @@ std::vector<FirstDecisionBound> first_decision_bounds(const Scenario& s, Step st
     b.bytes = b.move_bytes + b.nodes * (256.0 + 32.0 * agents * static_cast<double>(s.x0.cols()));
     // The attacker has spent nothing before its first decision; before the defender's only when
     // it makes no move before then (a script may).
-    const StrategyKind a = s.player(Role::attacker).strategy;
-    b.certain = role == Role::attacker || a == StrategyKind::none ||
-                (a != StrategyKind::scripted && (!attacker_first || *attacker_first >= *first));
+    const StrategyTraits& a = s.player(Role::attacker).strategy->traits;
+    b.certain = role == Role::attacker || a.idle ||
+                (!a.takes_script && (!attacker_first || *attacker_first >= *first));
     out.push_back(b);
   }
   return out;

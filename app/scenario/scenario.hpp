@@ -8,14 +8,11 @@
 #include <vector>
 
 #include "agents/consensus.hpp"
+#include "app/scenario/strategies.hpp"
 #include "players/game_spec.hpp"
 #include "players/search/planner_options.hpp"
 
 namespace jamsim {
-
-enum class StrategyKind { none, scripted, rolling_horizon, external };
-
-const char* to_string(StrategyKind kind);
 
 // Where an external process connects and how long jamsim waits for it (docs/protocol.md).
 struct ExternalPeerConfig {
@@ -35,8 +32,8 @@ struct ExternalPeerConfig {
 const char* to_string(ExternalPeerConfig::Fallback fallback);
 
 struct PlayerConfig {
-  StrategyKind strategy = StrategyKind::none;
-  ExternalPeerConfig external;  // strategy external only
+  const StrategyEntry* strategy = no_strategy();  // an entry of strategies(), never null
+  ExternalPeerConfig external;                    // a strategy that takes a peer only
   // Scripted actions as edge masks (node mode: node masks with the edges they jam filled in),
   // ascending by step, at most one per step; unlisted steps do nothing.
   std::vector<std::pair<Step, Action>> script;

@@ -33,7 +33,7 @@
 #include "app/scenario/peer_token.hpp"
 #include "app/scenario/scenario.hpp"
 #include "app/scenario/scenario_parser.hpp"
-#include "app/scenario/strategy_names.hpp"
+#include "app/scenario/strategies.hpp"
 #include "app/scenario/yaml_reader.hpp"
 
 namespace jamsim {
@@ -193,25 +193,27 @@ PlayerConfig ScenarioParser::parse_player(Role role, const Val& v) {
     if (const auto mode = pf.get("mode")) parse_mode(*mode);
 
   const Val strategy_val = pf.require("strategy");
-  const std::string strategy = r_.word(strategy_val, strategy_words());
-  config.strategy = strategy_kind(strategy).value_or(StrategyKind::none);
-  parse_energy_and_cost(role, pf, config.strategy == StrategyKind::none, ps);
+  const std::string strategy = r_.word(strategy_val, strategies().names());
+  config.strategy = strategies().find(strategy);
+  const StrategyTraits& traits = config.strategy->traits;
+  parse_energy_and_cost(role, pf, traits.idle, ps);
 
-  // External peer keys: only strategy external takes them.
+  // External peer keys: only a strategy played by a peer takes them.
   bool fallback_rh = false;
   for (const char* key :
        {"endpoint", "join_timeout", "reply_timeout", "on_error", "fallback", "token"}) {
     const auto x = pf.get(key);
-    if (x && config.strategy != StrategyKind::external)
+    if (x && !traits.takes_peer)
       r_.fail(x->key_mark, x->path,
-              "only strategy external takes this key (this player's strategy is " + strategy + ")");
+              "only strategy " + strategies().names_with(&StrategyTraits::takes_peer) +
+                  " takes this key (this player's strategy is " + strategy + ")");
   }
-  if (config.strategy == StrategyKind::external) {
+  if (traits.takes_peer) {
     config.external = parse_peer(pf, true);
     fallback_rh = config.external.fallback == ExternalPeerConfig::Fallback::rolling_horizon;
   }
 
-  parse_horizon_and_schedule(pf, config.strategy, fallback_rh, strategy, ps);
+  parse_horizon_and_schedule(pf, traits, fallback_rh, strategy, ps);
   parse_player_script(role, pf, config, strategy, ps);
   spec_.players[static_cast<std::size_t>(index(role))] = ps;
   return config;
@@ -228,7 +230,8 @@ void ScenarioParser::parse_mode(const Val& mode) {
 void ScenarioParser::parse_energy_and_cost(Role role, const Fields& pf, bool none, PlayerSpec& ps) {
   const bool attacker = role == Role::attacker;
   const std::string who = to_string(role);
-  const std::string only_none = "only strategy none may leave it out";
+  const std::string only_none =
+      "only strategy " + strategies().names_with(&StrategyTraits::idle) + " may leave it out";
   if (const auto e = pf.get("energy")) {
     const Fields ef = r_.fields(*e, {"kappa", "rho"});
     ps.energy.kappa = r_.positive(ef.require("kappa"));
@@ -264,28 +267,29 @@ void ScenarioParser::parse_energy_and_cost(Role role, const Fields& pf, bool non
   }
 }
 
-void ScenarioParser::parse_horizon_and_schedule(const Fields& pf, StrategyKind kind,
+void ScenarioParser::parse_horizon_and_schedule(const Fields& pf, const StrategyTraits& traits,
                                                 bool fallback_rh, const std::string& strategy,
                                                 PlayerSpec& ps) const {
   const auto horizon_val = pf.get("horizon");
   if (horizon_val)
     ps.horizon = r_.small_int(*horizon_val, 1);
-  else if (kind == StrategyKind::rolling_horizon)
-    r_.missing(pf.self(), "horizon", "strategy rolling-horizon plans over it");
+  else if (traits.needs_horizon)
+    r_.missing(pf.self(), "horizon", "strategy " + strategy + " plans over it");
   else if (fallback_rh)
     r_.missing(pf.self(), "horizon", "the rolling-horizon fallback plans over it");
-  ps.schedule =
-      parse_schedule(pf, kind == StrategyKind::none, ps.horizon, horizon_val.has_value(), strategy);
+  ps.schedule = parse_schedule(pf, traits.idle, ps.horizon, horizon_val.has_value(), strategy);
 }
 
 void ScenarioParser::parse_player_script(Role role, const Fields& pf, PlayerConfig& config,
                                          const std::string& strategy, const PlayerSpec& ps) const {
   const auto script_val = pf.get("script");
-  if (script_val && config.strategy != StrategyKind::scripted)
+  const bool takes_script = config.strategy->traits.takes_script;
+  if (script_val && !takes_script)
     r_.fail(script_val->key_mark, script_val->path,
-            "only strategy scripted takes a script (this player's strategy is " + strategy + ")");
-  if (config.strategy != StrategyKind::scripted) return;
-  if (!script_val) r_.missing(pf.self(), "script", "strategy scripted plays it");
+            "only strategy " + strategies().names_with(&StrategyTraits::takes_script) +
+                " takes a script (this player's strategy is " + strategy + ")");
+  if (!takes_script) return;
+  if (!script_val) r_.missing(pf.self(), "script", "strategy " + strategy + " plays it");
   config.script = parse_script(role, *script_val, ps);
 }
 

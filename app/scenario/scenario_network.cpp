@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/errors/input_error.hpp"
+#include "app/scenario/link_models.hpp"
 #include "app/scenario/scenario_parser.hpp"
 
 namespace jamsim::scenario_detail {
@@ -193,51 +194,17 @@ void ScenarioParser::check_connected(const Val& edges_val) const {
               (count == 1 ? " is" : " are") + " unreachable from " + agent_label(0));
 }
 
+// The named model's parser, from the registry (app/scenario/link_models.hpp).
 void ScenarioParser::parse_link(const Val& v) {
-  const Fields lf = r_.fields(v, {"model", "noise", "tx_power", "boost_power", "jam_normal",
-                                  "jam_strong", "threshold", "gains", "jam_gains"});
-  const std::string model = r_.word(lf.require("model"), {"binary", "sinr"});
-  if (model == "binary") {
-    for (std::size_t i = 0; i < lf.names().size(); ++i)
-      if (lf.names()[i] != "model")
-        r_.fail(lf.entries()[i].key_mark, lf.entries()[i].path,
-                "only the sinr link model takes this key (this one is binary)");
-    spec_.link = LinkModel::binary(m());
-    return;
-  }
-  SinrParams p;
-  auto read = [&](const char* key, double& into, bool may_be_zero) {
-    if (const auto x = lf.get(key)) into = may_be_zero ? r_.non_negative(*x) : r_.positive(*x);
-  };
-  read("noise", p.noise, false);
-  read("tx_power", p.tx_power, false);
-  read("boost_power", p.boost_power, false);
-  read("jam_normal", p.jam_normal, true);
-  read("jam_strong", p.jam_strong, true);
-  read("threshold", p.threshold, false);
-  auto per_edge = [&](const char* key, std::vector<double>& into) {
-    const auto x = lf.get(key);
-    if (!x) return;
-    const std::vector<Val> items = r_.items(*x);
-    if (items.size() != static_cast<std::size_t>(m()))
-      r_.fail(*x, "expected one gain per edge: got " + std::to_string(items.size()) + " for " +
-                      std::to_string(m()) + " edges");
-    for (const Val& item : items) into.push_back(r_.positive(item));
-  };
-  per_edge("gains", p.gains);
-  per_edge("jam_gains", p.jam_gains);
-  try {
-    spec_.link = LinkModel::sinr(p, m());
-  } catch (const std::invalid_argument& e) {
-    r_.fail(v, e.what());
-  }
-  const Mask quiet_down = spec_.link.down_when_quiet();
-  if (quiet_down != 0) {
-    const int e = std::countr_zero(quiet_down);
-    r_.fail(v, edge_label(e) + " is down with no jamming and no boost: SINR " +
-                   format_number(spec_.link.sinr_of(e, JamLevel::none, false)) + " < threshold " +
-                   format_number(p.threshold));
-  }
+  const Fields lf = link_fields(r_, v);
+  const std::string model = r_.word(lf.require("model"), link_models().names());
+  const LinkModelEntry& entry = *link_models().find(model);
+  for (std::size_t i = 0; i < lf.names().size(); ++i)
+    if (lf.names()[i] != "model" && !entry.takes(lf.names()[i]))
+      r_.fail(lf.entries()[i].key_mark, lf.entries()[i].path,
+              "only the " + link_models().takers(lf.names()[i]) +
+                  " link model takes this key (this one is " + model + ")");
+  spec_.link = entry.parse(LinkModelInput{r_, v, lf, m(), [this](int e) { return edge_label(e); }});
 }
 
 // ----- bounds that keep every computed number finite (docs/scenario.md, "Number range")

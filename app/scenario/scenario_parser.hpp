@@ -72,7 +72,7 @@ class ScenarioParser {
   PlayerConfig parse_player(Role role, const Val& v);
   void parse_mode(const Val& mode);
   void parse_energy_and_cost(Role role, const Fields& pf, bool none, PlayerSpec& ps);
-  void parse_horizon_and_schedule(const Fields& pf, StrategyKind kind, bool fallback_rh,
+  void parse_horizon_and_schedule(const Fields& pf, const StrategyTraits& traits, bool fallback_rh,
                                   const std::string& strategy, PlayerSpec& ps) const;
   void parse_player_script(Role role, const Fields& pf, PlayerConfig& config,
                            const std::string& strategy, const PlayerSpec& ps) const;

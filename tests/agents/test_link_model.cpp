@@ -235,5 +235,26 @@ TEST(SinrLinkModel, RefusesBadParameters) {
   EXPECT_NO_THROW((void)LinkModel::sinr(ok, 2));
 }
 
+TEST(LinkModel, TabulatedModelAnswersFromItsRuleUnderItsOwnName) {
+  // Edge 0 is up unless strongly jammed; edge 1 only when boosted.
+  const LinkModel m = LinkModel::tabulated(LinkModel::Kind("test-rule"), 2,
+                                           [](int e, JamLevel level, bool boosted) {
+                                             return e == 0 ? level != JamLevel::strong : boosted;
+                                           });
+  EXPECT_STREQ(to_string(m.kind()), "test-rule");
+  EXPECT_FALSE(m.kind() == LinkModel::Kind::binary);
+  for (const JamLevel level : {JamLevel::none, JamLevel::normal, JamLevel::strong})
+    for (const bool boosted : {false, true}) {
+      EXPECT_EQ(m.is_up(0, level, boosted), level != JamLevel::strong);
+      EXPECT_EQ(m.is_up(1, level, boosted), boosted);
+    }
+  EXPECT_EQ(m.down_when_quiet(), Mask{0b10});
+  EXPECT_EQ(m.recoverable_mask(Mask{0}, Mask{0}), Mask{0b10});
+  EXPECT_EQ(m.jam_power(JamLevel::strong), 2.0);  // the binary model's nominal units
+  EXPECT_THROW((void)LinkModel::tabulated(LinkModel::Kind("too-big"), 65,
+                                          [](int, JamLevel, bool) { return true; }),
+               std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace jamsim

@@ -53,8 +53,8 @@ inline Scenario random_scenario(std::mt19937& rng, Step steps,
   s.x0 = State(n, 1);
   for (int i = 0; i < n; ++i) s.x0(i, 0) = static_cast<double>(pick(rng, 0, 9));
   s.game = game;
-  s.attacker.strategy = StrategyKind::rolling_horizon;
-  s.defender.strategy = StrategyKind::rolling_horizon;
+  s.attacker.strategy = strategies().find("rolling-horizon");
+  s.defender.strategy = strategies().find("rolling-horizon");
   return s;
 }
 

@@ -94,8 +94,8 @@ TEST(ScenarioLoader, PaperCase1) {
   EXPECT_TRUE(d.schedule.due(4));
   EXPECT_FALSE(d.schedule.due(3));
 
-  EXPECT_EQ(s.attacker.strategy, StrategyKind::rolling_horizon);
-  EXPECT_EQ(s.defender.strategy, StrategyKind::rolling_horizon);
+  EXPECT_EQ(s.attacker.strategy, strategies().find("rolling-horizon"));
+  EXPECT_EQ(s.defender.strategy, strategies().find("rolling-horizon"));
   EXPECT_THAT(s.attacker.script, IsEmpty());
   EXPECT_EQ(s.planner.node_limit, 1000u);
   EXPECT_EQ(s.planner.threads, 2);
@@ -131,7 +131,7 @@ defender: {strategy: none}
     EXPECT_EQ(g.player(r).energy.rho, 1.0);
     EXPECT_EQ(g.player(r).horizon, 1);
     EXPECT_EQ(g.player(r).schedule.kind(), DecisionSchedule::Kind::never);
-    EXPECT_EQ(s.player(r).strategy, StrategyKind::none);
+    EXPECT_EQ(s.player(r).strategy, strategies().find("none"));
   }
   EXPECT_EQ(s.planner.node_limit, 20'000'000u);
   EXPECT_EQ(s.planner.threads, 1);
@@ -206,7 +206,7 @@ defender:
     - {k: 3}
 )",
                                     "test.yaml");
-  EXPECT_EQ(s.attacker.strategy, StrategyKind::scripted);
+  EXPECT_EQ(s.attacker.strategy, strategies().find("scripted"));
   ASSERT_EQ(s.attacker.script.size(), 2u);
   EXPECT_EQ(s.attacker.script[0].first, 2);
   EXPECT_EQ(s.attacker.script[0].second.normal, Mask{0b01});
@@ -403,8 +403,8 @@ defender:
   cost: {recover: 1}
 )",
                                     "test.yaml");
-  EXPECT_EQ(s.attacker.strategy, StrategyKind::external);
-  EXPECT_EQ(s.defender.strategy, StrategyKind::external);
+  EXPECT_EQ(s.attacker.strategy, strategies().find("external"));
+  EXPECT_EQ(s.defender.strategy, strategies().find("external"));
   EXPECT_EQ(s.game->player(Role::attacker).horizon, 2);
   EXPECT_EQ(s.game->player(Role::defender).horizon, 1);
 }
@@ -474,13 +474,6 @@ defender: {strategy: none}
   EXPECT_EQ(s.attacker.external.on_error, ExternalPeerConfig::OnError::abort);
   EXPECT_THAT(s.warnings, ElementsAre(HasSubstr("attacker.fallback: ignored: on_error: abort")));
   EXPECT_EQ(s.dynamics, Scenario::Dynamics::consensus);
-}
-
-TEST(ScenarioLoader, StrategyNames) {
-  EXPECT_STREQ(to_string(StrategyKind::none), "none");
-  EXPECT_STREQ(to_string(StrategyKind::scripted), "scripted");
-  EXPECT_STREQ(to_string(StrategyKind::rolling_horizon), "rolling-horizon");
-  EXPECT_STREQ(to_string(StrategyKind::external), "external");
 }
 
 TEST(ScenarioLoader, LoadsFromFile) {
