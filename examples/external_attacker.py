@@ -13,57 +13,11 @@ A scenario that gives this peer a `token` (docs/protocol.md, "Tokens") needs it 
 pass it with --token or in the JAMSIM_TOKEN environment variable (which keeps it out of `ps`).
 """
 
-import argparse
-import json
-import os
-import socket
 import sys
-import time
 
-PROTOCOL = 2
+from jamsim_peer import arguments, join, serve
+
 TOLERANCE = 1e-9  # jamsim's energy tolerance (MODEL.md section 3)
-
-
-def connect(endpoint, patience):
-    until = time.monotonic() + patience
-    while True:
-        sock = None
-        try:
-            if endpoint.startswith("unix:"):
-                sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
-                sock.connect(endpoint[len("unix:"):])
-            elif endpoint.startswith("tcp://"):
-                host, port = endpoint[len("tcp://"):].rsplit(":", 1)
-                sock = socket.create_connection((host.strip("[]"), int(port)))
-            else:
-                raise SystemExit("endpoint must be tcp://HOST:PORT or unix:PATH, got " + endpoint)
-            return sock
-        except OSError:
-            if sock is not None:
-                sock.close()
-            if time.monotonic() > until:
-                raise
-            time.sleep(0.05)
-
-
-class Stream:
-    """JSON Lines over a socket."""
-
-    def __init__(self, sock):
-        self.sock = sock
-        self.buf = b""
-
-    def read(self):
-        while b"\n" not in self.buf:
-            chunk = self.sock.recv(65536)
-            if not chunk:
-                return None
-            self.buf += chunk
-        line, self.buf = self.buf.split(b"\n", 1)
-        return json.loads(line)
-
-    def send(self, message):
-        self.sock.sendall((json.dumps(message) + "\n").encode())
 
 
 def gap(x, i, j):
@@ -106,36 +60,13 @@ def choose(decide, welcome, max_edges):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("endpoint", nargs="?", default="unix:/tmp/jamsim-attacker.sock")
+    ap = arguments(__doc__.splitlines()[0], "unix:/tmp/jamsim-attacker.sock")
     ap.add_argument("--max-edges", type=int, default=1, help="edges (nodes) jammed per step at most")
-    ap.add_argument("--patience", type=float, default=30, help="seconds to keep trying to connect")
-    ap.add_argument("--token", default=os.environ.get("JAMSIM_TOKEN"),
-                    help="the scenario's token for this peer (default: $JAMSIM_TOKEN; none if unset)")
     args = ap.parse_args()
-
-    stream = Stream(connect(args.endpoint, args.patience))
-    hello = {"type": "hello", "protocol": PROTOCOL, "role": "attacker", "name": "greedy-python"}
-    if args.token:
-        hello["token"] = args.token
-    stream.send(hello)
-    welcome = stream.read()
-    if welcome is None or welcome["type"] != "welcome":
-        print("jamsim refused the hello:", welcome, file=sys.stderr)
+    stream, welcome = join(args, "attacker", "greedy-python")
+    if welcome is None:
         return 1
-    while True:
-        message = stream.read()
-        if message is None:
-            print("jamsim closed the connection", file=sys.stderr)
-            return 1
-        if message["type"] == "decide":
-            stream.send(choose(message, welcome, args.max_edges))
-        elif message["type"] == "bye":
-            return 0
-        elif message["type"] == "error":
-            print("jamsim:", message["message"], file=sys.stderr)
-            if message.get("fatal", True):
-                return 1
+    return serve(stream, "decide", lambda decide: choose(decide, welcome, args.max_edges))
 
 
 if __name__ == "__main__":

@@ -35,62 +35,12 @@ error, 4 when jamsim closes the stream without either.
 import argparse
 import json
 import os
-import socket
 import sys
 import time
 
-
-def connect(endpoint, patience=10.0):
-    until = time.monotonic() + patience
-    while True:
-        s = None
-        try:
-            if endpoint.startswith("unix:"):
-                s = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
-                s.connect(endpoint[len("unix:"):])
-            else:
-                host, port = endpoint[len("tcp://"):].rsplit(":", 1)
-                s = socket.create_connection((host.strip("[]"), int(port)))
-            return s
-        except OSError:
-            if s is not None:
-                s.close()
-            if time.monotonic() > until:
-                raise
-            time.sleep(0.02)
-
-
-class Lines:
-    def __init__(self, sock):
-        self.sock = sock
-        self.buf = b""
-
-    def read(self):
-        while b"\n" not in self.buf:
-            chunk = self.sock.recv(65536)
-            if not chunk:
-                return None
-            self.buf += chunk
-        line, self.buf = self.buf.split(b"\n", 1)
-        return json.loads(line)
-
-    def send(self, obj):
-        self.sock.sendall((json.dumps(obj) + "\n").encode())
-
-
-def consensus(welcome, active, x):
-    d = welcome["dim"]
-    rows = [[v] if d == 1 else list(v) for v in x]
-    nxt = [list(r) for r in rows]
-    # Same order of operations as agents/consensus.cpp, so the numbers agree to the last bit.
-    for e in sorted(active):
-        u, v = welcome["edges"][e]
-        a = welcome["weights"][e]
-        for c in range(d):
-            diff = rows[v][c] - rows[u][c]
-            nxt[u][c] += a * diff
-            nxt[v][c] -= a * diff
-    return [r[0] for r in nxt] if d == 1 else nxt
+# The protocol's client code is the examples' (examples/jamsim_peer.py), so the tests exercise it.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples"))
+from jamsim_peer import Stream, connect, consensus  # noqa: E402
 
 
 def derived_link_table(welcome):
@@ -153,7 +103,7 @@ def main():
     sock = connect(args.endpoint)
     if args.ready:
         open(args.ready, "w").close()
-    io = Lines(sock)
+    io = Stream(sock)
     if args.behaviour == "no-hello":
         # Holds a connection open without a word until jamsim closes it.
         while sock.recv(65536):
