@@ -3,7 +3,7 @@ include(GoogleTest)
 # One binary per source file; the folders mirror the source tree, and each test links the
 # smallest library it needs (so a test of the model cannot lean on the application). The support
 # headers follow the same layers: graphs.hpp (agents), snapshots.hpp and random_game.hpp
-# (players), run.hpp and random_scenario.hpp (app).
+# (players), run.hpp, random_scenario.hpp and scenarios.hpp (app), commands.hpp (cli).
 function(jamsim_test src)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})

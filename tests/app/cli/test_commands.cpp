@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "app/cli/commands.hpp"
+#include "support/commands.hpp"
 #include "support/temp_dir.hpp"
 
 namespace jamsim {
@@ -28,7 +29,11 @@ using ::testing::StartsWith;
 const std::string kScenarios = std::string(JAMSIM_SOURCE_DIR) + "/scenarios/";
 const std::string kWaste = kScenarios + "scripted-waste.yaml";
 
+using test::Ran;
+using test::run;
 using test::TempDir;
+using test::trace;
+using test::validate;
 
 std::vector<std::string> read_lines(const std::string& path) {
   std::ifstream in(path);
@@ -49,30 +54,6 @@ std::vector<std::string> split_lines(const std::string& text) {
   std::string line;
   while (std::getline(in, line)) out.push_back(line);
   return out;
-}
-
-struct Ran {
-  int status;
-  std::string out;
-  std::string err;
-};
-
-Ran run(const RunCommand& cmd) {
-  std::ostringstream out, err;
-  const int status = run_command(cmd, out, err);
-  return Ran{status, out.str(), err.str()};
-}
-
-Ran validate(const std::string& path) {
-  std::ostringstream out, err;
-  const int status = validate_command(path, out, err);
-  return Ran{status, out.str(), err.str()};
-}
-
-Ran trace(const TraceCommand& cmd) {
-  std::ostringstream out, err;
-  const int status = trace_command(cmd, out, err);
-  return Ran{status, out.str(), err.str()};
 }
 
 RunCommand waste_run(const TempDir& dir) {

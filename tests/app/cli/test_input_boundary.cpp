@@ -20,6 +20,7 @@
 
 #include "app/cli/commands.hpp"
 #include "app/text/text.hpp"
+#include "support/commands.hpp"
 #include "support/temp_dir.hpp"
 
 namespace jamsim {
@@ -31,6 +32,8 @@ using ::testing::HasSubstr;
 
 const std::string kWaste = std::string(JAMSIM_SOURCE_DIR) + "/scenarios/scripted-waste.yaml";
 
+using test::Ran;
+using test::run;
 using test::TempDir;
 
 std::string slurp(const std::string& path) {
@@ -41,18 +44,6 @@ std::string slurp(const std::string& path) {
 void write_file(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
-}
-
-struct Ran {
-  int status;
-  std::string out;
-  std::string err;
-};
-
-Ran run(const RunCommand& cmd) {
-  std::ostringstream out, err;
-  const int status = run_command(cmd, out, err);
-  return Ran{status, out.str(), err.str()};
 }
 
 TEST(InputBoundary, NonUtf8ScenarioPathIsEscapedInTheTrace) {

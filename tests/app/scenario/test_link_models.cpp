@@ -10,6 +10,7 @@
 #include "app/scenario/link_models.hpp"
 #include "app/scenario/scenario.hpp"
 #include "support/run.hpp"
+#include "support/scenarios.hpp"
 
 namespace jamsim {
 namespace {
@@ -35,30 +36,11 @@ LinkModel parse_fragile(const LinkModelInput& in) {
 
 const LinkModelEntry& fragile = link_models().add({"fragile", {"hardened"}, parse_fragile});
 
+// Both edges jammed normally at step 0 and both recovered.
 std::string with_link(const std::string& link) {
-  return R"(name: fragile-links
-steps: 4
-network:
-  agents: 3
-  edges: [[0, 1], [1, 2]]
-  weights: 0.25
-  x0: [1, 2, 4]
-  link: )" +
-         link + R"(
-attacker:
-  strategy: scripted
-  energy: {kappa: 2, rho: 1}
-  cost: {normal: 1, strong: 2}
-  script:
-    - {k: 0, normal: [0, 1]}
-defender:
-  strategy: scripted
-  energy: {kappa: 2, rho: 1}
-  cost: {recover: 1}
-  horizon: 1
-  script:
-    - {k: 0, recover: [0, 1]}
-)";
+  return test::line_of_three("fragile-links", 4) + "  link: " + link + "\n" +
+         test::scripted_players("    - {k: 0, normal: [0, 1]}\n",
+                                "    - {k: 0, recover: [0, 1]}\n");
 }
 
 std::string load_error(const std::string& yaml) {

@@ -14,6 +14,7 @@
 #include "app/scenario/scenario.hpp"
 #include "app/scenario/strategies.hpp"
 #include "support/run.hpp"
+#include "support/scenarios.hpp"
 
 namespace jamsim {
 namespace {
@@ -81,14 +82,7 @@ TEST(Strategies, RegisteringATakenNameIsRefused) {
 }
 
 TEST(Strategies, RegisteredStrategyIsUsableFromAScenarioFile) {
-  const test::TraceRun run = test::run_text(R"(name: quiet-attacker
-steps: 6
-network:
-  agents: 3
-  edges: [[0, 1], [1, 2]]
-  weights: 0.25
-  x0: [1, 2, 4]
-attacker:
+  const test::TraceRun run = test::run_text(test::line_of_three("quiet-attacker", 6) + R"(attacker:
   strategy: quiet
   energy: {kappa: 2, rho: 1}
   cost: {normal: 1, strong: 2}
@@ -98,7 +92,7 @@ defender:
   strategy: none
 )");
   EXPECT_EQ(run.scenario.attacker.strategy, &quiet);
-  EXPECT_EQ(run.events.front()["players"]["attacker"]["strategy"], "quiet") << run.lines.front();
+  EXPECT_EQ(run.events.front()["attacker"]["strategy"], "quiet") << run.lines.front();
   const std::vector<nlohmann::json> decisions = run.decisions("attacker");
   ASSERT_EQ(decisions.size(), 3u);
   for (const nlohmann::json& d : decisions) EXPECT_EQ(d["strategy"], "quiet") << d.dump();

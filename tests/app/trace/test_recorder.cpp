@@ -11,6 +11,7 @@
 #include "app/trace/recorder.hpp"
 #include "app/version.hpp"
 #include "support/run.hpp"
+#include "support/scenarios.hpp"
 
 namespace jamsim {
 namespace {
@@ -20,26 +21,9 @@ using test::run_text;
 using test::TraceRun;
 using ::testing::ElementsAre;
 
-const char* const kHeaderScenario = R"(name: scripted-a
-steps: 8
-network:
-  agents: 3
-  edges: [[0, 1], [1, 2]]
-  weights: 0.25
-  x0: [1, 2, 4]
-attacker:
-  strategy: scripted
-  energy: {kappa: 10, rho: 1}
-  cost: {normal: 1, strong: 2}
-  script:
-    - {k: 1, normal: [0]}
-defender:
-  strategy: scripted
-  energy: {kappa: 5, rho: 1}
-  cost: {recover: 1}
-  script:
-    - {k: 3, recover: [0]}
-)";
+const std::string kHeaderScenario =
+    test::line_of_three("scripted-a", 8) +
+    test::scripted_players("    - {k: 1, normal: [0]}\n", "    - {k: 3, recover: [0]}\n");
 
 TEST(Recorder, Sha1OfKnownTexts) {
   EXPECT_EQ(sha1_hex(""), "da39a3ee5e6b4b0d3255bfef95601890afd80709");

@@ -26,6 +26,7 @@
 #include "app/run/simulation.hpp"
 #include "app/scenario/scenario.hpp"
 #include "players/search/rolling_horizon.hpp"
+#include "support/commands.hpp"
 #include "support/run.hpp"
 #include "support/temp_dir.hpp"
 
@@ -40,6 +41,8 @@ using ::testing::Not;
 const std::string kScenarios = std::string(JAMSIM_SOURCE_DIR) + "/scenarios/";
 const std::string kWaste = kScenarios + "scripted-waste.yaml";
 
+using test::Ran;
+using test::run;
 using test::TempDir;
 
 std::string read_file(const std::string& path) {
@@ -69,25 +72,11 @@ std::string joined(const std::vector<std::string>& lines) {
   return text;
 }
 
-struct Ran {
-  int status;
-  std::string out;
-  std::string err;
-};
-
-Ran run(const RunCommand& cmd) {
-  std::ostringstream out, err;
-  const int status = run_command(cmd, out, err);
-  return {status, out.str(), err.str()};
-}
-
 Ran trace(const std::string& file, bool summary) {
   TraceCommand cmd;
   cmd.file = file;
   cmd.summary = summary;
-  std::ostringstream out, err;
-  const int status = trace_command(cmd, out, err);
-  return {status, out.str(), err.str()};
+  return test::trace(cmd);
 }
 
 Ran analyze(const std::string& scenario, const std::string& file) {
@@ -95,9 +84,7 @@ Ran analyze(const std::string& scenario, const std::string& file) {
   cmd.scenario = scenario;
   cmd.trace = file;
   cmd.json = true;
-  std::ostringstream out, err;
-  const int status = analyze_command(cmd, out, err);
-  return {status, out.str(), err.str()};
+  return test::analyze(cmd);
 }
 
 // The three ways a trace is read: filtered, summarised, analysed against its scenario.

@@ -11,6 +11,7 @@
 
 #include "agents/consensus.hpp"
 #include "support/run.hpp"
+#include "support/scenarios.hpp"
 
 namespace jamsim {
 namespace {
@@ -26,31 +27,16 @@ using test::TraceRun;
 // ---------------------------------------------------------------------------------------------
 // Scripted edge attacks and recoveries.
 
-const char* const kScripted = R"(name: scripted-a
-steps: 8
-network:
-  agents: 3
-  edges: [[0, 1], [1, 2]]
-  weights: 0.25
-  x0: [1, 2, 4]
-attacker:
-  strategy: scripted
-  energy: {kappa: 10, rho: 1}
-  cost: {normal: 1, strong: 2}
-  script:
-    - {k: 1, normal: [0]}
+const std::string kScripted =
+    test::line_of_three("scripted-a", 8) + test::scripted_players(R"(    - {k: 1, normal: [0]}
     - {k: 2, normal: [0]}
     - {k: 3, normal: [1], strong: [0]}
     - {k: 5, normal: [1]}
-defender:
-  strategy: scripted
-  energy: {kappa: 5, rho: 1}
-  cost: {recover: 1}
-  script:
-    - {k: 3, recover: [0, 1]}
+)",
+                                                                  R"(    - {k: 3, recover: [0, 1]}
     - {k: 4, recover: [1]}
     - {k: 5, recover: [1]}
-)";
+)");
 
 struct StepWant {
   std::vector<int> normal, strong, recover, active;
