@@ -3,7 +3,7 @@ include(GoogleTest)
 # One binary per source file; the folders mirror the source tree, and each test links the
 # smallest library it needs (so a test of the model cannot lean on the application). The support
 # headers follow the same layers: graphs.hpp (agents), snapshots.hpp and random_game.hpp
-# (players), run.hpp and random_scenario.hpp (app).
+# (players), run.hpp, random_scenario.hpp and scenarios.hpp (app), commands.hpp (cli).
 function(jamsim_test src)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -39,7 +39,8 @@ jamsim_test(players/process/test_player_process.cpp jamsim_run)
 
 jamsim_test(app/scenario/test_scenario_loader.cpp jamsim_scenario)
 jamsim_test(app/scenario/test_scenario_errors.cpp jamsim_scenario)
-jamsim_test(app/scenario/test_strategy_names.cpp jamsim_scenario)
+jamsim_test(app/scenario/test_strategies.cpp jamsim_run)
+jamsim_test(app/scenario/test_link_models.cpp jamsim_run)
 jamsim_test(app/scenario/test_yaml_reader.cpp jamsim_scenario)
 jamsim_test(app/study/test_study_file.cpp jamsim_study)
 jamsim_test(app/study/test_canonical.cpp jamsim_study)

@@ -73,7 +73,10 @@ TraceView view_of(const Scenario& s, const std::string& trace) {
   TraceView v;
   std::ostringstream out;
   std::ostringstream err;
-  AnalyzeCommand analyze{s.path, trace, true};
+  AnalyzeCommand analyze;
+  analyze.scenario = s.path;
+  analyze.trace = trace;
+  analyze.json = true;
   EXPECT_EQ(analyze_command(analyze, out, err), kExitOk) << err.str();
   v.analysis = Json::parse(out.str());
   std::ostringstream text;
