@@ -179,6 +179,15 @@ const std::vector<std::uint32_t>& Search::claim_order(const Node& nd,
   return order;
 }
 
+namespace {
+
+// A resolved choice from the bound a cut gives.
+Progress settled(const Result& cut) {
+  return {true, cut.kind, cut.value, 0, {}};
+}
+
+}  // namespace
+
 // The defender's choice among the replies [first, last) of one attack (a min node): resolved
 // when its value is known to be below lo_a, at least hi_a, or exactly (tie rules applied); else
 // the child search it needs next. Replies are tried largest mask first.
@@ -195,23 +204,22 @@ Progress Search::defender_choice(const Node& nd, Frame& f, ChildSet& set, const 
     }
     return f.reply_child[i];
   };
-  const bool prune = rules_.prune;
-  const double low = lo_a > -kInf ? drop_below(lo_a) : -kInf;
-  double beta = kInf;
+  MinSide side(hi_a, lo_a, rules_.prune);
+  const double low = side.cut_at;
   double least = kInf;
   bool all_high = true;
   for (std::uint32_t i = last; i-- > first;) {
     Child& c = set.children[child_of(i)];
-    const double high = prune ? std::min(hi_a, cut_above(beta)) : kInf;
-    if (!c.seen || !(c.exact || c.w_max < low || c.w_min > high))
+    const double high = side.running_bound();
+    if (!c.seen || !(c.exact || side.cuts(c.w_max) || c.w_min > high))
       return {false, Bound::exact, 0.0, 0, {&set, f.reply_child[i], low, high, other}};
     if (c.exact) {
-      if (tie_ceiling(c.w) < lo_a) return {true, Bound::at_most, tie_ceiling(c.w), 0, {}};
-      beta = std::min(beta, c.w);
+      if (side.ties_past_far_end(c.w)) return settled(MinSide::cut(c.w));
+      side.improve(c.w);
       least = std::min(least, c.w);
       if (c.w < hi_a) all_high = false;
-    } else if (c.w_max < low) {
-      return {true, Bound::at_most, tie_ceiling(c.w_max), 0, {}};
+    } else if (side.cuts(c.w_max)) {
+      return settled(MinSide::cut(c.w_max));
     } else {
       least = std::min(least, c.w_min);
       if (c.w_min < hi_a) all_high = false;
@@ -221,8 +229,12 @@ Progress Search::defender_choice(const Node& nd, Frame& f, ChildSet& set, const 
   // The tied set is among the exact replies once every other lies clearly above the best.
   for (std::uint32_t i = last; i-- > first;) {
     const Child& c = set.children[f.reply_child[i]];
-    if (!c.exact && !(c.w_min > cut_above(beta)))
-      return {false, Bound::exact, 0.0, 0, {&set, f.reply_child[i], low, cut_above(beta), other}};
+    if (!c.exact && !side.out_of_ties(c.w_min))
+      return {false,
+              Bound::exact,
+              0.0,
+              0,
+              {&set, f.reply_child[i], low, MinSide::tie_limit(side.best), other}};
   }
   f.picks.clear();
   for (std::uint32_t i = first; i < last; ++i)
@@ -370,7 +382,7 @@ void Search::push_attack(Frame& f, AttackIter& next_attack) {
 // Drives one attack to a resolution, one child at a time.
 void Search::drive(const Node& nd, Frame& f, MaxSide& side, AttackState& a) {
   for (;;) {
-    const Progress p = advance(nd, f, a, side.floor(), side.cut_at);
+    const Progress p = advance(nd, f, a, side.running_bound(), side.cut_at);
     if (p.resolved) {
       side.settle(a, p);
       return;
@@ -419,7 +431,7 @@ std::optional<Result> Search::ask_round(const Node& nd, Frame& f, MaxSide& side)
   for (std::size_t i = 1; i < f.attacks.size(); ++i) {
     AttackState& a = f.attacks[i];
     if (a.resolved) continue;
-    const Progress p = advance(nd, f, a, side.floor(), side.cut_at);
+    const Progress p = advance(nd, f, a, side.running_bound(), side.cut_at);
     if (p.resolved) {
       side.settle(a, p);
       if (a.kind == Bound::at_least) {

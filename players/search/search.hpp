@@ -93,33 +93,83 @@ std::size_t choose_reply(std::size_t n, bool rich, const Index& reply, const Val
                          [&](std::size_t j) { return replies[reply(j)].count; });
 }
 
-// The attacker's side of a node, a max node, as its search goes: alpha is the best exact value
-// so far; an attack known to be below drop_below(alpha) is out of the tied set (floor()), one
-// known to reach cut_at cuts the node (V >= hi), which is then worth at least tie_floor of it.
-struct MaxSide {
-  MaxSide(double lo_, double hi, bool prune_)
-      : lo(lo_), cut_at(hi < kInf ? cut_above(hi) : kInf), prune(prune_) {}
-  double lo;  // the window's low end; -inf once V is wanted exactly
-  double cut_at;
-  bool prune;
-  double alpha = -kInf;
+// Which way a side of a node pushes its value: the attacker's side (a max node over the node's
+// attacks) or the defender's (a min node over one attack's replies).
+enum class Goal : unsigned char { max, min };
 
-  // What an attack must be shown to reach to stay in the running.
-  double floor() const { return prune && alpha > -kInf ? std::max(lo, drop_below(alpha)) : lo; }
-  bool cuts(Bound kind, double value) const { return kind == Bound::exact && value >= cut_at; }
+// One side of a node as its search goes, with the margins of windows.hpp mirrored by its goal,
+// so that both players' sides apply one set of rules. The node's window is (lo, hi): a value
+// below lo or at least hi is needed only as a bound (V < lo, V >= hi). The window's near end is
+// the one the side must get past to matter (max: lo, min: hi), the far end the one whose crossing
+// cuts the node (max: hi, min: lo). `best` is the best exact value so far (alpha for max, beta for
+// min). A candidate known to fall short of running_bound() is out of the tied set; one known past
+// cut_at, or whose whole tie band is past the far end, cuts the node, which is then worth at least
+// (max) or at most (min) the tie band of it.
+template <Goal G>
+struct Side {
+  static constexpr bool kMax = G == Goal::max;
+
+  // The far end of the values that tie with a best v: a choice lies in [tie_band(v), v] (max) or
+  // [v, tie_band(v)] (min).
+  static double tie_band(double v) { return kMax ? tie_floor(v) : tie_ceiling(v); }
+  // Past this (below for max, above for min) a candidate cannot tie with any best at least as
+  // good as `best`.
+  static double tie_limit(double best) { return kMax ? drop_below(best) : cut_above(best); }
   static Result cut(double value) {
     Result r;
-    r.kind = Bound::at_least;
-    r.value = tie_floor(value);
+    r.kind = kMax ? Bound::at_least : Bound::at_most;
+    r.value = tie_band(value);
     return r;
   }
+
+  Side(double near_end_, double far_end_, bool prune_)
+      : near_end(near_end_),
+        far_end(far_end_),
+        cut_at(kMax ? (far_end_ < kInf ? cut_above(far_end_) : kInf)
+                    : (far_end_ > -kInf ? drop_below(far_end_) : -kInf)),
+        prune(prune_) {}
+  double near_end;  // -inf (max) or +inf (min) once V is wanted exactly
+  double far_end;
+  double cut_at;
+  bool prune;
+  double best = kMax ? -kInf : kInf;
+
+  // What a candidate must be shown to reach (max: at least, min: below) to stay in the running:
+  // the near end, or the tie limit of the best so far when that is tighter. Without pruning the
+  // window is (-inf, inf) (solve() widens it), so the near end is infinite too.
+  double running_bound() const {
+    if (!prune || best == (kMax ? -kInf : kInf)) return near_end;
+    return kMax ? std::max(near_end, tie_limit(best)) : std::min(near_end, tie_limit(best));
+  }
+  // Whether a value (or a bound on it) is past cut_at: at or above it (max), below it (min), as
+  // the window's ends are: V >= hi, V < lo.
+  bool cuts(double v) const { return kMax ? v >= cut_at : v < cut_at; }
+  // Whether the whole tie band of v is past the window's far end.
+  bool ties_past_far_end(double v) const {
+    return kMax ? tie_band(v) >= far_end : tie_band(v) < far_end;
+  }
+  // Whether a candidate worth at most (max) or at least (min) v can no longer tie with the best.
+  bool out_of_ties(double v) const { return kMax ? v < tie_limit(best) : v > tie_limit(best); }
+  void improve(double v) { best = kMax ? std::max(best, v) : std::min(best, v); }
+};
+
+// The defender's side of one attack's min node (defender_choice, value_last_attack).
+using MinSide = Side<Goal::min>;
+
+// The attacker's side of a node, a max node, as its search goes: each attack, once resolved, is
+// settled into its AttackState, and an exact one raises alpha (`best`). An attack cuts the node
+// only when its value is exact.
+struct MaxSide : Side<Goal::max> {
+  using Side::cuts;
+  using Side::Side;
+  bool cuts(Bound kind, double value) const { return kind == Bound::exact && cuts(value); }
   template <class Progressed>
   void settle(AttackState& a, const Progressed& p) {
     a.resolved = true;
     a.kind = p.kind;
     a.value = p.value;
     a.reply = p.reply;
-    if (p.kind == Bound::exact) alpha = std::max(alpha, p.value);
+    if (p.kind == Bound::exact) improve(p.value);
   }
 };
 
@@ -347,7 +397,7 @@ class Search {
 };
 
 // The end of a node's search, once every attack is settled against the window: a bound when no
-// attack reaches side.lo, else the exact value. Attacks bounded only against lo, or against a
+// attack reaches side.near_end, else the exact value. Attacks bounded only against lo, or against a
 // smaller alpha, may still tie with the best: `revalue` settles each against alpha alone (which can
 // raise alpha, so repeat until nothing moves), or returns the cut an attack makes. Then the tie
 // rules choose. `top` is the largest value or bound of the attacks not kept in f.attacks.
@@ -355,18 +405,18 @@ template <class Revalue>
 Result Search::conclude(Frame& f, const Node& nd, bool attacker_chooses, MaxSide& side, double top,
                         Revalue&& revalue) {
   for (const AttackState& a : f.attacks) top = std::max(top, a.value);
-  if (top < side.lo) {
+  if (top < side.near_end) {
     Result r;
     r.kind = Bound::at_most;
     r.value = top;
     return r;
   }
-  side.lo = -kInf;  // V is wanted exactly now
+  side.near_end = -kInf;  // V is wanted exactly now
   for (bool again = true; again;) {
     again = false;
     for (AttackState& a : f.attacks) {
-      // side.alpha may grow in revalue(), which is why this loops until nothing moves.
-      if (a.kind != Bound::at_most || a.value < drop_below(side.alpha)) continue;
+      // side.best may grow in revalue(), which is why this loops until nothing moves.
+      if (a.kind != Bound::at_most || side.out_of_ties(a.value)) continue;
       if (std::optional<Result> cut = revalue(a)) return *cut;
       again = true;
     }
