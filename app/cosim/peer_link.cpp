@@ -19,9 +19,10 @@
 #include <optional>
 #include <stdexcept>
 #include <thread>
+#include <variant>
 
+#include "app/cosim/hello.hpp"
 #include "app/cosim/line_link.hpp"
-#include "app/scenario/peer_token.hpp"
 #include "players/strategies/external_strategy.hpp"
 
 namespace jamsim {
@@ -183,15 +184,26 @@ struct PeerHub::Impl {
     });
   }
 
+  // The peers expected at a listener's endpoint, as their joins stand, for the hello's checks.
+  std::vector<Expected*> seated_at(std::size_t li, std::vector<HelloSeat>& seats) {
+    std::vector<Expected*> who;
+    for (Expected& e : expected) {
+      if (e.endpoint != listeners[li].endpoint) continue;
+      const HelloSeat::State state = !e.resolved       ? HelloSeat::State::waiting
+                                     : e.result.joined ? HelloSeat::State::joined
+                                                       : HelloSeat::State::failed;
+      seats.push_back(HelloSeat{e.role, e.token, state});
+      who.push_back(&e);
+    }
+    return who;
+  }
+
   // The peer a connection must be when its endpoint serves a single pending peer.
   Expected* only_role_at(std::size_t li) {
-    Expected* found = nullptr;
-    for (Expected& e : expected) {
-      if (e.endpoint != listeners[li].endpoint || e.resolved) continue;
-      if (found != nullptr) return nullptr;
-      found = &e;
-    }
-    return found;
+    std::vector<HelloSeat> seats;
+    const std::vector<Expected*> who = seated_at(li, seats);
+    const std::optional<std::size_t> only = only_waiting(seats);
+    return only ? who[*only] : nullptr;
   }
 
   // Turns a connection away; blames `who` (its join fails) when the connection is known to be it.
@@ -205,139 +217,23 @@ struct PeerHub::Impl {
       refused.push_back(why + " (at " + listeners[p.listener].endpoint + ")");
   }
 
-  // The expected peer a hello's role names at its endpoint; turns the connection away and
-  // returns null when it names no peer waiting there. A peer that has joined or failed is not
-  // blamed (the connection cannot be it); otherwise the endpoint's only waiting peer is.
-  Expected* claimed(Pending& p, const std::string& said) {
-    const std::string& where = listeners[p.listener].endpoint;
-    Expected* named = nullptr;
-    const Expected* done = nullptr;
-    for (Expected& e : expected)
-      if (e.endpoint == where && e.role == said) {
-        if (e.resolved)
-          done = &e;
-        else
-          named = &e;
-      }
-    if (named != nullptr) return named;
-    if (done != nullptr) {
-      refuse(p, nullptr,
-             "hello.role: the " + printable(said, 20) + " peer has already " +
-                 (done->result.joined ? "joined" : "failed to join"));
-      return nullptr;
-    }
-    std::string roles;
-    for (const Expected& e : expected)
-      if (e.endpoint == where && !e.resolved) roles += (roles.empty() ? "" : " or ") + e.role;
-    // At an endpoint that serves one waiting peer, a wrong role can only be that peer's mistake.
-    refuse(p, only_role_at(p.listener),
-           "hello.role: expected " + (roles.empty() ? std::string("no one") : roles) + " at " +
-               where + ", got \"" + printable(said, 40) + "\"");
-    return nullptr;
-  }
-
-  static std::string unknown_hello_key(const Json& j) {
-    for (const auto& item : j.items())
-      if (item.key() != "type" && item.key() != "protocol" && item.key() != "role" &&
-          item.key() != "name" && item.key() != "token")
-        return "hello." + printable(item.key(), 40) +
-               ": unknown key (expected one of: type, protocol, role, name, token)";
-    return "";
-  }
-
-  // Why a well-formed hello from `who` cannot be admitted (empty: it can), and its version.
-  std::string hello_problem(const Json& j, const Expected& who, int& version) const {
-    const auto protocol = j.find("protocol");
-    if (protocol == j.end())
-      return "hello.protocol: required key is missing (jamsim speaks protocol " +
-             std::to_string(kProtocolVersion) + ")";
-    if (!protocol->is_number_integer() || protocol->get<std::int64_t>() < kOldestProtocolVersion ||
-        protocol->get<std::int64_t>() > kProtocolVersion)
-      return "hello.protocol: jamsim speaks protocols " + std::to_string(kOldestProtocolVersion) +
-             " to " + std::to_string(kProtocolVersion) + ", the peer asked for " +
-             printable(protocol->dump(), 40);
-    version = protocol->get<int>();
-    const auto token = j.find("token");
-    if (token != j.end() && version < 2)
-      return "hello.token: unknown key in protocol 1 (a token needs protocol 2)";
-    if (token != j.end() && !token->is_string()) return "hello.token: expected a string";
-    if (who.token.empty())
-      return token == j.end() ? ""
-                              : "hello.token: this peer has no token in the scenario (a peer "
-                                "sending one would believe itself protected when it is not)";
-    if (token == j.end())
-      return "hello.token: required: this endpoint admits the " + who.role +
-             " peer with a token only" +
-             (version < 2 ? " (the peer speaks protocol 1, which has none)" : "");
-    // Never quoted: a near miss of a secret is a secret too.
-    if (!same_token(who.token, token->get_ref<const std::string&>()))
-      return "hello.token: wrong token";
-    return "";
-  }
-
+  // Admits the peer a connection's first line names (app/cosim/hello.hpp), or turns it away.
   void hello(Pending& p, const std::string& line) {
-    Json j;
-    try {
-      j = Json::parse(line);
-    } catch (const Json::parse_error& err) {
-      // Neither the line nor the parser's message (which quotes what it last read) is shown: a
-      // hello may hold a token.
-      refuse(p, only_role_at(p.listener),
-             "hello: malformed JSON at byte " + std::to_string(err.byte) +
-                 " (the line is not quoted: it may hold a token)");
+    std::vector<HelloSeat> seats;
+    const std::vector<Expected*> who = seated_at(p.listener, seats);
+    const HelloOutcome outcome = parse_hello(line, listeners[p.listener].endpoint, seats);
+    if (const auto* no = std::get_if<HelloRefusal>(&outcome)) {
+      refuse(p, no->blamed ? who[*no->blamed] : nullptr, no->message);
       return;
     }
-    if (!j.is_object()) {
-      refuse(p, only_role_at(p.listener), "hello: expected a JSON object");
-      return;
-    }
-    // Who it says it is first, so that any later fault is blamed on the right peer.
-    Expected* who = only_role_at(p.listener);
-    const auto role = j.find("role");
-    if (role != j.end() && role->is_string()) {
-      who = claimed(p, role->get<std::string>());
-      if (who == nullptr) return;
-    }
-    const auto type = j.find("type");
-    if (type != j.end() && *type == "error") {
-      const auto msg = j.find("message");
-      refuse(p, who,
-             "reported an error instead of a hello: " +
-                 (msg != j.end() && msg->is_string() ? printable(msg->get<std::string>(), 300)
-                                                     : std::string("(no message)")));
-      return;
-    }
-    if (type == j.end() || *type != "hello") {
-      refuse(p, who, "hello.type: expected \"hello\" (the first message)");
-      return;
-    }
-    if (const std::string why = unknown_hello_key(j); !why.empty()) {
-      refuse(p, who, why);
-      return;
-    }
-    if (role == j.end() || !role->is_string() || who == nullptr) {
-      refuse(p, who, "hello.role: required: attacker, defender or swarm");
-      return;
-    }
-    int version = kProtocolVersion;
-    if (const std::string why = hello_problem(j, *who, version); !why.empty()) {
-      refuse(p, who, why);
-      return;
-    }
-    std::string name;
-    if (const auto nm = j.find("name"); nm != j.end()) {
-      if (!nm->is_string()) {
-        refuse(p, who, "hello.name: expected a string");
-        return;
-      }
-      name = printable(nm->get<std::string>(), 100);
-    }
+    const Hello& h = std::get<Hello>(outcome);
+    Expected& e = *who[h.seat];
     p.live = false;
-    who->resolved = true;
-    who->result.joined = true;
-    who->result.name = name;
-    who->result.protocol = version;
-    who->link->adopt(std::move(p.socket), std::move(p.buf));
+    e.resolved = true;
+    e.result.joined = true;
+    e.result.name = h.name;
+    e.result.protocol = h.protocol;
+    e.link->adopt(std::move(p.socket), std::move(p.buf));
   }
 
   // The welcome in the protocol version the peer's hello named.
