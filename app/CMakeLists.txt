@@ -15,8 +15,8 @@ jamsim_library(jamsim_scenario app/scenario scenario/yaml_reader.cpp scenario/sc
 target_link_libraries(jamsim_scenario PUBLIC jamsim_players jamsim_errors jamsim_text
                       PRIVATE yaml-cpp)
 
-jamsim_library(jamsim_cosim app/cosim cosim/hello.cpp cosim/peer_link.cpp cosim/cosim_session.cpp
-               cosim/external_swarm.cpp)
+jamsim_library(jamsim_cosim app/cosim cosim/hello.cpp cosim/listener.cpp cosim/peer_link.cpp
+               cosim/cosim_session.cpp cosim/external_swarm.cpp)
 target_link_libraries(jamsim_cosim PUBLIC jamsim_scenario jamsim_agents_process Boost::boost
                       nlohmann_json::nlohmann_json Threads::Threads)
 

@@ -1,6 +1,6 @@
 // The co-simulation's transport (internal to app/cosim): one peer's connection as a PeerChannel of
-// JSON lines over Boost.Asio, every wait bounded by a deadline, lines capped at kMaxPeerLine, a
-// partial line kept across a timeout so the stream stays in step.
+// JSON lines (framing.hpp) over Boost.Asio, every wait bounded by a deadline, lines capped at
+// kMaxPeerLine, a partial line kept across a timeout so the stream stays in step.
 #pragma once
 
 #include <array>
@@ -14,6 +14,7 @@
 #include <boost/asio.hpp>
 #include <nlohmann/json.hpp>
 
+#include "app/cosim/framing.hpp"
 #include "app/cosim/peer_link.hpp"
 #include "players/strategies/external_strategy.hpp"
 #include "players/strategies/peer_channel.hpp"
@@ -29,8 +30,6 @@ using Json = nlohmann::ordered_json;
 using ErrorCode = boost::system::error_code;
 
 inline constexpr std::size_t kChunk = 64 * 1024;
-inline const std::string kLineTooLong =
-    "sent a line longer than 1 MiB (" + std::to_string(kMaxPeerLine) + " bytes) without a newline";
 
 inline std::string seconds_text(double s) {
   char buf[32];
@@ -57,18 +56,6 @@ inline bool run_until(asio::io_context& io, const Op& op, Clock::time_point dead
   return true;
 }
 
-// The next non-blank line in `buf` (its newline and a trailing CR removed), taken out of it.
-inline std::optional<std::string> take_line(std::string& buf) {
-  for (;;) {
-    const std::size_t nl = buf.find('\n');
-    if (nl == std::string::npos) return std::nullopt;
-    std::string line = buf.substr(0, nl);
-    buf.erase(0, nl + 1);
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") != std::string::npos) return line;
-  }
-}
-
 // Writes what it can without waiting: for the last word to a peer that may not be reading.
 inline void write_now(Socket& socket, const std::string& line) {
   if (line.empty()) return;
@@ -84,14 +71,6 @@ inline void close_socket(Socket& socket) {
   ErrorCode ec;
   socket.shutdown(asio::socket_base::shutdown_both, ec);
   socket.close(ec);
-}
-
-inline std::string error_line(const std::string& message) {
-  Json j;
-  j["type"] = "error";
-  j["message"] = message;
-  j["fatal"] = true;
-  return j.dump();
 }
 
 class Link final : public PeerChannel {

@@ -3,18 +3,13 @@
 #include <netinet/in.h>
 #include <netinet/tcp.h>
 #include <sys/socket.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <utility>  // before Asio: Boost 1.74's awaitable.hpp uses std::exchange unincluded
 
 #include <boost/asio.hpp>
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
@@ -23,31 +18,11 @@
 
 #include "app/cosim/hello.hpp"
 #include "app/cosim/line_link.hpp"
-#include "players/strategies/external_strategy.hpp"
+#include "app/cosim/listener.hpp"
 
 namespace jamsim {
-namespace {
 
-using namespace cosim;  // the transport's types and helpers (line_link.hpp)
-
-// A socket in a directory anyone may write to could be replaced by another user's, who would
-// then read the peers' tokens: refused, unless the sticky bit keeps others from removing or
-// renaming our files there (as in /tmp) and the directory is root's or ours.
-void check_socket_directory(const std::string& path) {
-  std::string dir = std::filesystem::path(path).parent_path().string();
-  if (dir.empty()) dir = ".";
-  struct stat st {};
-  if (::stat(dir.c_str(), &st) != 0)
-    throw std::runtime_error("cannot inspect the directory " + dir + ": " + std::strerror(errno));
-  if ((st.st_mode & S_IWOTH) == 0) return;
-  const bool sticky = (st.st_mode & S_ISVTX) != 0;
-  if (sticky && (st.st_uid == 0 || st.st_uid == ::geteuid())) return;
-  throw std::runtime_error("the directory " + dir + " is writable by anyone" +
-                           (sticky ? " and owned by another user" : " without the sticky bit") +
-                           ": another user could replace the socket; use a private directory");
-}
-
-}  // namespace
+using namespace cosim;  // the transport's types and helpers (line_link.hpp, listener.hpp)
 
 struct PeerHub::Impl {
   struct Expected {
@@ -62,12 +37,6 @@ struct PeerHub::Impl {
     Clock::time_point deadline{};
     bool resolved = false;
     PeerJoin result;
-  };
-  struct Listener {
-    std::string endpoint;
-    std::optional<Acceptor> acceptor;
-    bool tcp = false;
-    std::string created_path;  // a Unix socket file to remove at the end
   };
   // A connection that has not said hello yet.
   struct Pending {
@@ -105,40 +74,7 @@ struct PeerHub::Impl {
   void listen(std::size_t li) {
     Listener& l = listeners[li];
     try {
-      const PeerEndpoint ep = PeerEndpoint::parse(l.endpoint);
-      Acceptor acc(io);
-      if (ep.kind == PeerEndpoint::Kind::tcp) {
-        l.tcp = true;
-        ErrorCode ec;
-        const asio::ip::address addr = ep.host == "localhost"
-                                           ? asio::ip::address(asio::ip::address_v4::loopback())
-                                           : asio::ip::make_address(ep.host, ec);
-        if (ec) throw std::runtime_error("the host must be an IP address or localhost");
-        const Proto::endpoint where{asio::ip::tcp::endpoint(addr, ep.port)};
-        acc.open(where.protocol());
-        acc.set_option(asio::socket_base::reuse_address(true));
-        acc.bind(where);
-      } else {
-        namespace fs = std::filesystem;
-        check_socket_directory(ep.path);
-        std::error_code fec;
-        const fs::file_status st = fs::symlink_status(ep.path, fec);
-        // A socket file left by an earlier run would make bind fail; anything else is not ours.
-        if (fs::is_socket(st))
-          fs::remove(ep.path, fec);
-        else if (fs::exists(st))
-          throw std::runtime_error(ep.path + " exists and is not a socket");
-        const Proto::endpoint where{asio::local::stream_protocol::endpoint(ep.path)};
-        acc.open(where.protocol());
-        acc.bind(where);
-        l.created_path = ep.path;
-        // Before listen(), so no one connects while the socket is still open to others.
-        if (::chmod(ep.path.c_str(), S_IRUSR | S_IWUSR) != 0)
-          throw std::runtime_error("cannot make " + ep.path +
-                                   " private (mode 0600): " + std::strerror(errno));
-      }
-      acc.listen();
-      l.acceptor.emplace(std::move(acc));
+      l.open(io);
     } catch (const std::exception& err) {
       for (Expected& e : expected)
         if (e.endpoint == l.endpoint) fail(e, "cannot listen on " + l.endpoint + ": " + err.what());
@@ -272,11 +208,7 @@ struct PeerHub::Impl {
         std::this_thread::sleep_until(std::min(next, Clock::now() + std::chrono::milliseconds(10)));
     }
     accepting = false;
-    for (Listener& l : listeners)
-      if (l.acceptor) {
-        ErrorCode ec;
-        l.acceptor->close(ec);
-      }
+    for (Listener& l : listeners) l.stop_accepting();
     for (auto& p : pending)
       if (p->live) {
         p->live = false;
@@ -327,8 +259,8 @@ PeerChannel& PeerHub::expect(const std::string& role, const std::string& endpoin
   PeerChannel& channel = *e.link;
   impl_->expected.push_back(std::move(e));
   const bool known = std::any_of(impl_->listeners.begin(), impl_->listeners.end(),
-                                 [&](const Impl::Listener& l) { return l.endpoint == endpoint; });
-  if (!known) impl_->listeners.push_back(Impl::Listener{endpoint, std::nullopt, false, ""});
+                                 [&](const Listener& l) { return l.endpoint == endpoint; });
+  if (!known) impl_->listeners.push_back(Listener{endpoint, std::nullopt, false, ""});
   return channel;
 }
 
@@ -345,19 +277,7 @@ const PeerJoin& PeerHub::result(const std::string& role) const {
 void PeerHub::shutdown(const std::string& last_line) {
   for (Impl::Expected& e : impl_->expected) e.link->close("the run ended", last_line);
   impl_->accepting = false;
-  for (Impl::Listener& l : impl_->listeners) {
-    if (l.acceptor) {
-      ErrorCode ec;
-      l.acceptor->close(ec);
-      l.acceptor.reset();
-    }
-    if (!l.created_path.empty()) {
-      std::error_code fec;
-      if (std::filesystem::is_socket(std::filesystem::symlink_status(l.created_path, fec)))
-        std::filesystem::remove(l.created_path, fec);
-      l.created_path.clear();
-    }
-  }
+  for (Listener& l : impl_->listeners) l.close();
   for (auto& p : impl_->pending)
     if (p->live) {
       p->live = false;
