@@ -1,7 +1,5 @@
 // The co-simulation's endpoint text (app/cosim/peer_link.hpp, PeerEndpoint::parse): a Kind with a
-// host and port or a path, or std::invalid_argument. The hello itself (PeerHub::Impl::hello) is
-// reachable only through a socket today; once a socket-free parse_hello exists, it gets its own
-// target beside this one.
+// host and port or a path, or std::invalid_argument. The hello has its own target (fuzz_hello).
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>

@@ -10,7 +10,7 @@
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=$top/build-fuzz
-targets=(scenario plan_reply state_reply peer_endpoint trace)
+targets=(scenario plan_reply state_reply peer_endpoint hello trace)
 
 usage() {
   echo "usage: scripts/fuzz.sh TARGET|all SECONDS (targets: ${targets[*]})" >&2
