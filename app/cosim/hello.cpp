@@ -132,6 +132,11 @@ HelloOutcome parse_hello(const std::string& line, const std::string& endpoint,
     return HelloRefusal{"hello: malformed JSON at byte " + std::to_string(err.byte) +
                             " (the line is not quoted: it may hold a token)",
                         only_waiting(seats)};
+  } catch (const Json::out_of_range&) {
+    // A number too large for a double (1e400): the parser throws this instead of a parse_error.
+    return HelloRefusal{
+        "hello: a number out of range (the line is not quoted: it may hold a token)",
+        only_waiting(seats)};
   }
   if (!j.is_object()) return HelloRefusal{"hello: expected a JSON object", only_waiting(seats)};
   // Who it says it is first, so that any later fault is blamed on the right peer.

@@ -82,6 +82,15 @@ TEST(Hello, MalformedJsonWhereSeveralWaitBlamesNoOne) {
                  std::nullopt);
 }
 
+TEST(Hello, NumberOutOfRangeIsARefusalNotAnException) {
+  // Found by fuzz_hello: nlohmann's parser throws out_of_range, not parse_error, on 1e400.
+  expect_refusal("1e400", attacker_alone(),
+                 "hello: a number out of range (the line is not quoted: it may hold a token)", 0);
+  expect_refusal(R"({"type":"hello","protocol":1e400,"role":"attacker"})", attacker_and_defender(),
+                 "hello: a number out of range (the line is not quoted: it may hold a token)",
+                 std::nullopt);
+}
+
 TEST(Hello, NonObjectIsRefused) {
   expect_refusal("[1, 2]", attacker_alone(), "hello: expected a JSON object", 0);
   expect_refusal("\"hello\"", attacker_and_defender(), "hello: expected a JSON object",
