@@ -3,50 +3,26 @@
 #include <netinet/in.h>
 #include <netinet/tcp.h>
 #include <sys/socket.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <utility>  // before Asio: Boost 1.74's awaitable.hpp uses std::exchange unincluded
 
 #include <boost/asio.hpp>
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
 #include <thread>
+#include <variant>
 
+#include "app/cosim/hello.hpp"
 #include "app/cosim/line_link.hpp"
-#include "app/scenario/peer_token.hpp"
-#include "players/strategies/external_strategy.hpp"
+#include "app/cosim/listener.hpp"
 
 namespace jamsim {
-namespace {
 
-using namespace cosim;  // the transport's types and helpers (line_link.hpp)
-
-// A socket in a directory anyone may write to could be replaced by another user's, who would
-// then read the peers' tokens: refused, unless the sticky bit keeps others from removing or
-// renaming our files there (as in /tmp) and the directory is root's or ours.
-void check_socket_directory(const std::string& path) {
-  std::string dir = std::filesystem::path(path).parent_path().string();
-  if (dir.empty()) dir = ".";
-  struct stat st {};
-  if (::stat(dir.c_str(), &st) != 0)
-    throw std::runtime_error("cannot inspect the directory " + dir + ": " + std::strerror(errno));
-  if ((st.st_mode & S_IWOTH) == 0) return;
-  const bool sticky = (st.st_mode & S_ISVTX) != 0;
-  if (sticky && (st.st_uid == 0 || st.st_uid == ::geteuid())) return;
-  throw std::runtime_error("the directory " + dir + " is writable by anyone" +
-                           (sticky ? " and owned by another user" : " without the sticky bit") +
-                           ": another user could replace the socket; use a private directory");
-}
-
-}  // namespace
+using namespace cosim;  // the transport's types and helpers (line_link.hpp, listener.hpp)
 
 struct PeerHub::Impl {
   struct Expected {
@@ -61,12 +37,6 @@ struct PeerHub::Impl {
     Clock::time_point deadline{};
     bool resolved = false;
     PeerJoin result;
-  };
-  struct Listener {
-    std::string endpoint;
-    std::optional<Acceptor> acceptor;
-    bool tcp = false;
-    std::string created_path;  // a Unix socket file to remove at the end
   };
   // A connection that has not said hello yet.
   struct Pending {
@@ -104,40 +74,7 @@ struct PeerHub::Impl {
   void listen(std::size_t li) {
     Listener& l = listeners[li];
     try {
-      const PeerEndpoint ep = PeerEndpoint::parse(l.endpoint);
-      Acceptor acc(io);
-      if (ep.kind == PeerEndpoint::Kind::tcp) {
-        l.tcp = true;
-        ErrorCode ec;
-        const asio::ip::address addr = ep.host == "localhost"
-                                           ? asio::ip::address(asio::ip::address_v4::loopback())
-                                           : asio::ip::make_address(ep.host, ec);
-        if (ec) throw std::runtime_error("the host must be an IP address or localhost");
-        const Proto::endpoint where{asio::ip::tcp::endpoint(addr, ep.port)};
-        acc.open(where.protocol());
-        acc.set_option(asio::socket_base::reuse_address(true));
-        acc.bind(where);
-      } else {
-        namespace fs = std::filesystem;
-        check_socket_directory(ep.path);
-        std::error_code fec;
-        const fs::file_status st = fs::symlink_status(ep.path, fec);
-        // A socket file left by an earlier run would make bind fail; anything else is not ours.
-        if (fs::is_socket(st))
-          fs::remove(ep.path, fec);
-        else if (fs::exists(st))
-          throw std::runtime_error(ep.path + " exists and is not a socket");
-        const Proto::endpoint where{asio::local::stream_protocol::endpoint(ep.path)};
-        acc.open(where.protocol());
-        acc.bind(where);
-        l.created_path = ep.path;
-        // Before listen(), so no one connects while the socket is still open to others.
-        if (::chmod(ep.path.c_str(), S_IRUSR | S_IWUSR) != 0)
-          throw std::runtime_error("cannot make " + ep.path +
-                                   " private (mode 0600): " + std::strerror(errno));
-      }
-      acc.listen();
-      l.acceptor.emplace(std::move(acc));
+      l.open(io);
     } catch (const std::exception& err) {
       for (Expected& e : expected)
         if (e.endpoint == l.endpoint) fail(e, "cannot listen on " + l.endpoint + ": " + err.what());
@@ -183,15 +120,26 @@ struct PeerHub::Impl {
     });
   }
 
+  // The peers expected at a listener's endpoint, as their joins stand, for the hello's checks.
+  std::vector<Expected*> seated_at(std::size_t li, std::vector<HelloSeat>& seats) {
+    std::vector<Expected*> who;
+    for (Expected& e : expected) {
+      if (e.endpoint != listeners[li].endpoint) continue;
+      const HelloSeat::State state = !e.resolved       ? HelloSeat::State::waiting
+                                     : e.result.joined ? HelloSeat::State::joined
+                                                       : HelloSeat::State::failed;
+      seats.push_back(HelloSeat{e.role, e.token, state});
+      who.push_back(&e);
+    }
+    return who;
+  }
+
   // The peer a connection must be when its endpoint serves a single pending peer.
   Expected* only_role_at(std::size_t li) {
-    Expected* found = nullptr;
-    for (Expected& e : expected) {
-      if (e.endpoint != listeners[li].endpoint || e.resolved) continue;
-      if (found != nullptr) return nullptr;
-      found = &e;
-    }
-    return found;
+    std::vector<HelloSeat> seats;
+    const std::vector<Expected*> who = seated_at(li, seats);
+    const std::optional<std::size_t> only = only_waiting(seats);
+    return only ? who[*only] : nullptr;
   }
 
   // Turns a connection away; blames `who` (its join fails) when the connection is known to be it.
@@ -205,139 +153,23 @@ struct PeerHub::Impl {
       refused.push_back(why + " (at " + listeners[p.listener].endpoint + ")");
   }
 
-  // The expected peer a hello's role names at its endpoint; turns the connection away and
-  // returns null when it names no peer waiting there. A peer that has joined or failed is not
-  // blamed (the connection cannot be it); otherwise the endpoint's only waiting peer is.
-  Expected* claimed(Pending& p, const std::string& said) {
-    const std::string& where = listeners[p.listener].endpoint;
-    Expected* named = nullptr;
-    const Expected* done = nullptr;
-    for (Expected& e : expected)
-      if (e.endpoint == where && e.role == said) {
-        if (e.resolved)
-          done = &e;
-        else
-          named = &e;
-      }
-    if (named != nullptr) return named;
-    if (done != nullptr) {
-      refuse(p, nullptr,
-             "hello.role: the " + printable(said, 20) + " peer has already " +
-                 (done->result.joined ? "joined" : "failed to join"));
-      return nullptr;
-    }
-    std::string roles;
-    for (const Expected& e : expected)
-      if (e.endpoint == where && !e.resolved) roles += (roles.empty() ? "" : " or ") + e.role;
-    // At an endpoint that serves one waiting peer, a wrong role can only be that peer's mistake.
-    refuse(p, only_role_at(p.listener),
-           "hello.role: expected " + (roles.empty() ? std::string("no one") : roles) + " at " +
-               where + ", got \"" + printable(said, 40) + "\"");
-    return nullptr;
-  }
-
-  static std::string unknown_hello_key(const Json& j) {
-    for (const auto& item : j.items())
-      if (item.key() != "type" && item.key() != "protocol" && item.key() != "role" &&
-          item.key() != "name" && item.key() != "token")
-        return "hello." + printable(item.key(), 40) +
-               ": unknown key (expected one of: type, protocol, role, name, token)";
-    return "";
-  }
-
-  // Why a well-formed hello from `who` cannot be admitted (empty: it can), and its version.
-  std::string hello_problem(const Json& j, const Expected& who, int& version) const {
-    const auto protocol = j.find("protocol");
-    if (protocol == j.end())
-      return "hello.protocol: required key is missing (jamsim speaks protocol " +
-             std::to_string(kProtocolVersion) + ")";
-    if (!protocol->is_number_integer() || protocol->get<std::int64_t>() < kOldestProtocolVersion ||
-        protocol->get<std::int64_t>() > kProtocolVersion)
-      return "hello.protocol: jamsim speaks protocols " + std::to_string(kOldestProtocolVersion) +
-             " to " + std::to_string(kProtocolVersion) + ", the peer asked for " +
-             printable(protocol->dump(), 40);
-    version = protocol->get<int>();
-    const auto token = j.find("token");
-    if (token != j.end() && version < 2)
-      return "hello.token: unknown key in protocol 1 (a token needs protocol 2)";
-    if (token != j.end() && !token->is_string()) return "hello.token: expected a string";
-    if (who.token.empty())
-      return token == j.end() ? ""
-                              : "hello.token: this peer has no token in the scenario (a peer "
-                                "sending one would believe itself protected when it is not)";
-    if (token == j.end())
-      return "hello.token: required: this endpoint admits the " + who.role +
-             " peer with a token only" +
-             (version < 2 ? " (the peer speaks protocol 1, which has none)" : "");
-    // Never quoted: a near miss of a secret is a secret too.
-    if (!same_token(who.token, token->get_ref<const std::string&>()))
-      return "hello.token: wrong token";
-    return "";
-  }
-
+  // Admits the peer a connection's first line names (app/cosim/hello.hpp), or turns it away.
   void hello(Pending& p, const std::string& line) {
-    Json j;
-    try {
-      j = Json::parse(line);
-    } catch (const Json::parse_error& err) {
-      // Neither the line nor the parser's message (which quotes what it last read) is shown: a
-      // hello may hold a token.
-      refuse(p, only_role_at(p.listener),
-             "hello: malformed JSON at byte " + std::to_string(err.byte) +
-                 " (the line is not quoted: it may hold a token)");
+    std::vector<HelloSeat> seats;
+    const std::vector<Expected*> who = seated_at(p.listener, seats);
+    const HelloOutcome outcome = parse_hello(line, listeners[p.listener].endpoint, seats);
+    if (const auto* no = std::get_if<HelloRefusal>(&outcome)) {
+      refuse(p, no->blamed ? who[*no->blamed] : nullptr, no->message);
       return;
     }
-    if (!j.is_object()) {
-      refuse(p, only_role_at(p.listener), "hello: expected a JSON object");
-      return;
-    }
-    // Who it says it is first, so that any later fault is blamed on the right peer.
-    Expected* who = only_role_at(p.listener);
-    const auto role = j.find("role");
-    if (role != j.end() && role->is_string()) {
-      who = claimed(p, role->get<std::string>());
-      if (who == nullptr) return;
-    }
-    const auto type = j.find("type");
-    if (type != j.end() && *type == "error") {
-      const auto msg = j.find("message");
-      refuse(p, who,
-             "reported an error instead of a hello: " +
-                 (msg != j.end() && msg->is_string() ? printable(msg->get<std::string>(), 300)
-                                                     : std::string("(no message)")));
-      return;
-    }
-    if (type == j.end() || *type != "hello") {
-      refuse(p, who, "hello.type: expected \"hello\" (the first message)");
-      return;
-    }
-    if (const std::string why = unknown_hello_key(j); !why.empty()) {
-      refuse(p, who, why);
-      return;
-    }
-    if (role == j.end() || !role->is_string() || who == nullptr) {
-      refuse(p, who, "hello.role: required: attacker, defender or swarm");
-      return;
-    }
-    int version = kProtocolVersion;
-    if (const std::string why = hello_problem(j, *who, version); !why.empty()) {
-      refuse(p, who, why);
-      return;
-    }
-    std::string name;
-    if (const auto nm = j.find("name"); nm != j.end()) {
-      if (!nm->is_string()) {
-        refuse(p, who, "hello.name: expected a string");
-        return;
-      }
-      name = printable(nm->get<std::string>(), 100);
-    }
+    const Hello& h = std::get<Hello>(outcome);
+    Expected& e = *who[h.seat];
     p.live = false;
-    who->resolved = true;
-    who->result.joined = true;
-    who->result.name = name;
-    who->result.protocol = version;
-    who->link->adopt(std::move(p.socket), std::move(p.buf));
+    e.resolved = true;
+    e.result.joined = true;
+    e.result.name = h.name;
+    e.result.protocol = h.protocol;
+    e.link->adopt(std::move(p.socket), std::move(p.buf));
   }
 
   // The welcome in the protocol version the peer's hello named.
@@ -376,11 +208,7 @@ struct PeerHub::Impl {
         std::this_thread::sleep_until(std::min(next, Clock::now() + std::chrono::milliseconds(10)));
     }
     accepting = false;
-    for (Listener& l : listeners)
-      if (l.acceptor) {
-        ErrorCode ec;
-        l.acceptor->close(ec);
-      }
+    for (Listener& l : listeners) l.stop_accepting();
     for (auto& p : pending)
       if (p->live) {
         p->live = false;
@@ -431,8 +259,8 @@ PeerChannel& PeerHub::expect(const std::string& role, const std::string& endpoin
   PeerChannel& channel = *e.link;
   impl_->expected.push_back(std::move(e));
   const bool known = std::any_of(impl_->listeners.begin(), impl_->listeners.end(),
-                                 [&](const Impl::Listener& l) { return l.endpoint == endpoint; });
-  if (!known) impl_->listeners.push_back(Impl::Listener{endpoint, std::nullopt, false, ""});
+                                 [&](const Listener& l) { return l.endpoint == endpoint; });
+  if (!known) impl_->listeners.push_back(Listener{endpoint, std::nullopt, false, ""});
   return channel;
 }
 
@@ -449,19 +277,7 @@ const PeerJoin& PeerHub::result(const std::string& role) const {
 void PeerHub::shutdown(const std::string& last_line) {
   for (Impl::Expected& e : impl_->expected) e.link->close("the run ended", last_line);
   impl_->accepting = false;
-  for (Impl::Listener& l : impl_->listeners) {
-    if (l.acceptor) {
-      ErrorCode ec;
-      l.acceptor->close(ec);
-      l.acceptor.reset();
-    }
-    if (!l.created_path.empty()) {
-      std::error_code fec;
-      if (std::filesystem::is_socket(std::filesystem::symlink_status(l.created_path, fec)))
-        std::filesystem::remove(l.created_path, fec);
-      l.created_path.clear();
-    }
-  }
+  for (Listener& l : impl_->listeners) l.close();
   for (auto& p : impl_->pending)
     if (p->live) {
       p->live = false;
