@@ -44,15 +44,16 @@ jamsim_library(jamsim_study app/study study/study.cpp study/study_file.cpp study
                study/run_list.cpp study/results_layout.cpp study/results_writer.cpp
                study/results_scan.cpp study/manifest.cpp study/selection.cpp study/merge.cpp
                study/executor.cpp study/stop_signals.cpp study/progress_line.cpp
-               study/study_runner.cpp study/input_error_at.cpp study/run_metrics.cpp)
+               study/study_runner.cpp study/input_error_at.cpp study/run_metrics.cpp
+               study/study_run.cpp)
 target_link_libraries(jamsim_study PUBLIC jamsim_scenario jamsim_errors jamsim_analyze
                       PRIVATE jamsim_run fmt::fmt yaml-cpp Boost::boost nlohmann_json::nlohmann_json
                               Threads::Threads)
 # The draws' formula rounds after each operation (docs/studies.md); a fused multiply-add would not.
 set_source_files_properties(study/draws.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
-jamsim_library(jamsim_cli app/cli cli/commands.cpp cli/trace_command.cpp)
-target_link_libraries(jamsim_cli PUBLIC jamsim_run jamsim_analyze PRIVATE fmt::fmt)
+jamsim_library(jamsim_cli app/cli cli/commands.cpp cli/trace_command.cpp cli/sweep_command.cpp)
+target_link_libraries(jamsim_cli PUBLIC jamsim_run jamsim_analyze jamsim_study PRIVATE fmt::fmt)
 
 add_executable(jamsim cli/main.cpp)
 set_target_properties(jamsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

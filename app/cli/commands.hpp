@@ -41,4 +41,25 @@ struct TraceCommand {
 };
 int trace_command(const TraceCommand& cmd, std::ostream& out, std::ostream& err);
 
+// `jamsim sweep STUDY` (docs/studies.md): 0 when every run is ok or invalid, 3 when some failed,
+// 2 for a bad study file (nothing run), 1 when a file cannot be written, 128 + a signal's number
+// when SIGINT or SIGTERM stopped it (`--resume` completes it).
+struct SweepCommand {
+  std::string study;
+  std::string out;  // empty: <name>.results.csv (<name>.shard-I-N.results.csv for a shard)
+  bool list = false;
+  unsigned jobs = 0;  // 0: the number of cores
+  bool resume = false;
+  std::string runs;                // --runs 3,5-9
+  std::string shard;               // --shard I/N
+  std::vector<std::string> merge;  // --merge FILE...
+  std::string traces;              // --traces DIR
+  std::string scenarios;           // --scenarios DIR
+  bool timings = false;
+  bool quiet = false;
+  std::string command_line;
+  std::string version;
+};
+int sweep_command(const SweepCommand& cmd, std::ostream& out, std::ostream& err);
+
 }  // namespace jamsim

@@ -89,6 +89,29 @@ int main(int argc, char** argv) {
   std::vector<std::string> analyze_sets;
   analyze_cmd->add_option("--set", analyze_sets, set_help)->allow_extra_args(false);
 
+  jamsim::SweepCommand sweep;
+  sweep.command_line = command_line;
+  sweep.version = jamsim::kVersion;
+  auto* sweep_cmd = app.add_subcommand(
+      "sweep", "run a study: a scenario over grids of keys, with replications (docs/studies.md)");
+  sweep_cmd->add_option("study", sweep.study, "study YAML file")->required();
+  sweep_cmd->add_option("--out", sweep.out,
+                        "results file (CSV; default <name>.results.csv), its manifest <out>.json");
+  sweep_cmd->add_flag("--list", sweep.list, "print the runs (id, point, replication, seed)");
+  sweep_cmd->add_option("-j,--jobs", sweep.jobs, "runs at once (default: the number of cores)")
+      ->check(CLI::Range(1u, 4096u));
+  sweep_cmd->add_flag("--resume", sweep.resume, "run only the runs the results file lacks");
+  sweep_cmd->add_option("--runs", sweep.runs, "run these ids only: 3,5-9");
+  sweep_cmd->add_option("--shard", sweep.shard, "run the ids = I-1 mod N only: I/N");
+  sweep_cmd->add_option("--merge", sweep.merge, "merge these shards' results files")
+      ->expected(1, -1);
+  sweep_cmd->add_option("--traces", sweep.traces,
+                        "write each run's trace as DIR/<run>.trace.jsonl");
+  sweep_cmd->add_option("--scenarios", sweep.scenarios,
+                        "write each run's resolved scenario as DIR/<run>.yaml");
+  sweep_cmd->add_flag("--timings", sweep.timings, "a wall_seconds column (rows then differ)");
+  sweep_cmd->add_flag("-q,--quiet", sweep.quiet, "no progress line and no summary");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -124,6 +147,7 @@ int main(int argc, char** argv) {
       if (*to_opt) trace.to = to;
       return printed(jamsim::trace_command(trace, std::cout, std::cerr));
     }
+    if (*sweep_cmd) return printed(jamsim::sweep_command(sweep, std::cout, std::cerr));
     if (*analyze_cmd) {
       analyze.overrides = overrides(analyze_sets);
       return printed(jamsim::analyze_command(analyze, std::cout, std::cerr));
