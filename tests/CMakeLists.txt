@@ -73,6 +73,7 @@ jamsim_test(app/cli/test_commands.cpp jamsim_cli)
 jamsim_test(app/cli/test_error_kinds.cpp jamsim_cli)
 jamsim_test(app/cli/test_input_boundary.cpp jamsim_cli jamsim_version)
 jamsim_test(app/cli/test_set_option.cpp jamsim_cli)
+jamsim_test(app/cli/test_sweep_command.cpp jamsim_cli)
 
 # A test file not listed above still builds and runs (against the whole application), so a new
 # test is never silently skipped; list it above with its smallest library.

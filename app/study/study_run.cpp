@@ -60,6 +60,11 @@ RunResult run_point(const StudyRun& study, const RunPoint& point) {
   try {
     scenario = parse_scenario(study.scenario_text, study.scenario_path, overrides);
   } catch (const InputError& e) {
+    // An error located at a study's value names its key alone: where the value sits in the
+    // study file changes when the study grows, and a resumed row must read as a fresh one.
+    if (e.file() != study.scenario_path)
+      return refused(RunStatus::invalid,
+                     e.key().empty() ? e.message() : e.key() + ": " + e.message());
     return refused(RunStatus::invalid, e.what());
   }
   if (const auto why = needs_a_peer(scenario)) return refused(RunStatus::invalid, *why);
