@@ -24,6 +24,24 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 
+# MPI studies (`mpirun -n R jamsim sweep`, docs/studies.md): on by default where MPI is found
+# (scripts/setup.sh installs OpenMPI); without it jamsim builds the same, refusing mpirun.
+# Only MPI's C API is used (MPI::MPI_CXX without the deprecated C++ bindings: the project enables
+# no C compiler, which FindMPI's C component would need).
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI COMPONENTS CXX QUIET)
+option(JAMSIM_MPI "Build the MPI executor of jamsim sweep (needs MPI, e.g. libopenmpi-dev)"
+       ${MPI_CXX_FOUND})
+if(JAMSIM_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "JAMSIM_MPI=ON but no MPI was found: install libopenmpi-dev openmpi-bin")
+endif()
+if(JAMSIM_MPI)
+  message(STATUS "jamsim: MPI studies ON (MPI ${MPI_CXX_VERSION}, ${MPIEXEC_EXECUTABLE})")
+else()
+  message(STATUS "jamsim: MPI studies OFF (no MPI found, or JAMSIM_MPI=OFF): jamsim sweep runs "
+                 "on threads only and refuses to start as one of several mpirun ranks")
+endif()
+
 add_library(jamsim_warnings INTERFACE)
 target_compile_options(jamsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                        -Wsign-conversion)

@@ -41,6 +41,18 @@ jamsim_library(jamsim_study app/study study/results_layout.cpp study/results_wri
 target_link_libraries(jamsim_study PUBLIC jamsim_errors PRIVATE jamsim_run Boost::boost
                       nlohmann_json::nlohmann_json Threads::Threads)
 
+# Studies over MPI ranks: the only target that links MPI. Without MPI the same API, a world of one
+# rank (app/study/mpi_none.cpp).
+if(JAMSIM_MPI)
+  add_library(jamsim_study_mpi STATIC study/mpi_study.cpp study/mpi_session.cpp
+              study/mpi_executor.cpp)
+  target_link_libraries(jamsim_study_mpi PRIVATE MPI::MPI_CXX)
+else()
+  add_library(jamsim_study_mpi STATIC study/mpi_study.cpp study/mpi_none.cpp)
+endif()
+target_link_libraries(jamsim_study_mpi PUBLIC jamsim_study PRIVATE jamsim_warnings Threads::Threads)
+add_library(jamsim::study_mpi ALIAS jamsim_study_mpi)
+
 jamsim_library(jamsim_cli app/cli cli/commands.cpp cli/trace_command.cpp)
 target_link_libraries(jamsim_cli PUBLIC jamsim_run jamsim_analyze PRIVATE fmt::fmt)
 

@@ -60,6 +60,33 @@ jamsim_test(app/study/test_selection.cpp jamsim_study)
 jamsim_test(app/study/test_study_manifest.cpp jamsim_study nlohmann_json::nlohmann_json)
 jamsim_test(app/study/test_progress_line.cpp jamsim_study)
 jamsim_test(app/study/test_study_memory.cpp jamsim_study)
+# The MPI side of studies without MPI (app/study/mpi_none.cpp), built in every build so that its
+# refusal to run under mpirun is tested where mpirun exists.
+add_library(jamsim_study_mpi_none STATIC ${CMAKE_SOURCE_DIR}/app/study/mpi_study.cpp
+            ${CMAKE_SOURCE_DIR}/app/study/mpi_none.cpp)
+target_link_libraries(jamsim_study_mpi_none PUBLIC jamsim_study PRIVATE jamsim_warnings)
+jamsim_test(app/study/test_study_mpi_none.cpp jamsim_study_mpi_none)
+# A study under `mpirun -n 2 --oversubscribe`: the test starts mpi_study_driver with mpirun, with
+# OpenMPI's allow-run-as-root variables in mpirun's environment only (it refuses root otherwise),
+# and LeakSanitizer's suppressions of what libmpi and its plugins keep until exit (lsan-mpi.supp).
+if(JAMSIM_MPI)
+  add_executable(mpi_study_driver app/study/mpi_study_driver.cpp)
+  target_link_libraries(mpi_study_driver PRIVATE jamsim_study_mpi jamsim_warnings)
+  target_include_directories(mpi_study_driver PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_executable(test_study_mpi app/study/test_study_mpi.cpp)
+  target_link_libraries(test_study_mpi PRIVATE jamsim_study GTest::gtest GTest::gtest_main
+                                               jamsim_warnings)
+  target_include_directories(test_study_mpi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(test_study_mpi PRIVATE
+                             JAMSIM_MPIEXEC="${MPIEXEC_EXECUTABLE}"
+                             JAMSIM_MPI_DRIVER="$<TARGET_FILE:mpi_study_driver>")
+  add_dependencies(test_study_mpi mpi_study_driver)
+  target_compile_definitions(test_study_mpi PRIVATE
+                             JAMSIM_LSAN_MPI="${CMAKE_CURRENT_SOURCE_DIR}/app/study/lsan-mpi.supp")
+  gtest_discover_tests(test_study_mpi DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+endif()
+set_property(GLOBAL APPEND PROPERTY JAMSIM_LISTED_TESTS
+             ${CMAKE_CURRENT_SOURCE_DIR}/app/study/test_study_mpi.cpp)
 jamsim_test(app/cli/test_commands.cpp jamsim_cli)
 jamsim_test(app/cli/test_error_kinds.cpp jamsim_cli)
 jamsim_test(app/cli/test_input_boundary.cpp jamsim_cli jamsim_version)

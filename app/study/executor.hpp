@@ -42,4 +42,10 @@ ExecuteCounts execute(const NextId& next_id, const RunSource& source, const RunF
                       const ResultsLayout& layout, ResultsWriter& out,
                       const ExecuteOptions& options);
 
+// What runs the ids of a study: `execute` (threads), or the MPI executor
+// (app/study/mpi_executor.hpp) that spreads them over MPI ranks; both with execute's contract.
+using Executor =
+    std::function<ExecuteCounts(const NextId&, const RunSource&, const RunFunction&,
+                                const ResultsLayout&, ResultsWriter&, const ExecuteOptions&)>;
+
 }  // namespace jamsim::study

@@ -58,7 +58,8 @@ StudyOutcome run_study(const StudyRunOptions& options, const ResultsLayout& layo
     if (id) cursor = *id + 1;
     return id;
   };
-  const ExecuteCounts ran = execute(next, source, run, layout, *opened.writer, options.execute);
+  const Executor& executor = options.executor ? options.executor : Executor(execute);
+  const ExecuteCounts ran = executor(next, source, run, layout, *opened.writer, options.execute);
   opened.writer->close();
   StudyOutcome outcome;
   outcome.ran = ran.done();

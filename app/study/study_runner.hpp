@@ -19,6 +19,8 @@ struct StudyRunOptions {
   bool resume = false;  // reuse the rows of an existing `out` (one that does not exist is fine)
   Selection selection;  // --runs / --shard
   ExecuteOptions execute;
+  // Runs the ids; empty: `execute` on threads. run_study_mpi (app/study/mpi_executor.hpp) sets it.
+  Executor executor;
   // Told what the user should hear before the runs start (a torn line dropped, rows reused).
   std::function<void(const std::string&)> note;
   // Called once the runs to do are known: (selected runs, of which already done).
