@@ -3,7 +3,8 @@
 //   mpi_study_driver same OUT             the study of test_study_mpi, runs of a few hundred us
 //   mpi_study_driver kill OUT K           rank 1 kills itself (SIGKILL) before its K-th run
 //   mpi_study_driver resume-refused OUT   --resume of a file without a manifest: exit 2
-//   mpi_study_driver bench OUT N MS JOBS  N runs of MS ms of CPU each (JOBS threads without MPI)
+//   mpi_study_driver bench OUT N MS JOBS [noroot]  N runs of MS ms of CPU each (JOBS threads
+//                                         without MPI; noroot: rank 0 only hands out ids)
 // Prints "rank R ran K" for each rank (to stdout) and exits as jamsim sweep would.
 #include <time.h>
 
@@ -78,6 +79,7 @@ int run(int argc, char** argv) {
   const jamsim::study::StopSignals stop;
   options.execute.stop_requested = [&] { return stop.requested(); };
   jamsim::study::MpiExecuteOptions mpi;
+  mpi.root_runs = !(mode == "bench" && argc > 6 && std::string(argv[6]) == "noroot");
   mpi.on_stop = [&] {
     std::fprintf(stderr, "rank 0: stopped by signal %d: rows written stay in %s\n", stop.signal(),
                  out.c_str());
