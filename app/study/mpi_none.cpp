@@ -22,6 +22,10 @@ MpiSession::MpiSession() {
 
 MpiSession::~MpiSession() = default;
 
+bool MpiSession::all_ready(bool ready) const {
+  return ready;
+}
+
 void MpiSession::abort(int status) const {
   std::exit(status);
 }

@@ -42,6 +42,14 @@ MpiSession::~MpiSession() {
   MPI_Finalize();
 }
 
+bool MpiSession::all_ready(bool ready) const {
+  if (!initialized_) return ready;
+  int mine = ready ? 1 : 0, all = 0;
+  MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_LAND, MPI_COMM_WORLD);
+  if (all == 0) finished_ = true;
+  return all != 0;
+}
+
 void MpiSession::abort(int status) const {
   if (initialized_) MPI_Abort(MPI_COMM_WORLD, status);
   std::exit(status);

@@ -41,6 +41,13 @@ class MpiSession {
   bool parallel() const { return size_ > 1; }
   bool root() const { return rank_ == 0; }
 
+  // Every rank calls it once when it has prepared its part of a study (read the study file, built
+  // its runs), before run_study_mpi: true when every rank is ready. False on every rank when any
+  // was not: none then waits for another, and each leaves with its error (rank 0 says it, or
+  // that another rank failed), as a bad study file found by every rank alike does. One rank:
+  // `ready` itself.
+  bool all_ready(bool ready) const;
+
   // Ends the whole MPI job now with `status` (MPI_Abort); a world of one rank just exits.
   [[noreturn]] void abort(int status) const;
 

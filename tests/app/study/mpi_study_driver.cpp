@@ -3,6 +3,7 @@
 //   mpi_study_driver same OUT             the study of test_study_mpi, runs of a few hundred us
 //   mpi_study_driver kill OUT K           rank 1 kills itself (SIGKILL) before its K-th run
 //   mpi_study_driver resume-refused OUT   --resume of a file without a manifest: exit 2
+//   mpi_study_driver unready OUT          rank 1 fails to prepare the study: exit 2 everywhere
 //   mpi_study_driver bench OUT N MS JOBS [noroot]  N runs of MS ms of CPU each (JOBS threads
 //                                         without MPI; noroot: rank 0 only hands out ids)
 // Prints "rank R ran K" for each rank (to stdout) and exits as jamsim sweep would.
@@ -64,6 +65,10 @@ int run(int argc, char** argv) {
   if (mode == "resume-refused") {
     jamsim::test::spit(out, "run\n");  // a results file without its manifest
     options.resume = true;
+  }
+  if (!session.all_ready(!(mode == "unready" && session.rank() == 1))) {
+    std::fprintf(stderr, "rank %d: not every rank could read the study\n", session.rank());
+    return jamsim::kExitBadInput;
   }
   long ran = 0;
   const auto fn = [&](const RunPoint& p) -> RunResult {

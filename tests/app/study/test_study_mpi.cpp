@@ -102,5 +102,15 @@ TEST(MpiStudy, AnErrorOnRankZeroBeforeTheRunsReleasesTheOtherRanks) {
   EXPECT_EQ(job.output.find("MPI_ABORT"), std::string::npos) << job.output;
 }
 
+TEST(MpiStudy, ARankThatCannotPrepareTheStudyEndsEveryRankWithoutAHang) {
+  const test::TempDir dir;
+  const Job job = mpirun("unready " + dir.file("u.csv"));
+  EXPECT_EQ(job.status, 2) << job.output;
+  EXPECT_NE(job.output.find("rank 0: not every rank could read the study"), std::string::npos)
+      << job.output;
+  EXPECT_EQ(job.output.find("MPI_ABORT"), std::string::npos) << job.output;
+  EXPECT_TRUE(dir.entries().empty()) << "nothing written";
+}
+
 }  // namespace
 }  // namespace jamsim::study
