@@ -29,10 +29,13 @@ struct Job {
 
 // Runs the driver under mpirun with 2 ranks; `timeout` turns a hang into a failure. Only mpirun and
 // the ranks get OpenMPI's permission to run as root (test containers run as root) and, under the
-// sanitizers, LeakSanitizer's suppressions of libmpi's allocations kept until exit.
+// sanitizers, LeakSanitizer's suppressions of libmpi's allocations kept until exit (lsan-mpi.supp
+// says why the plugins stay loaded and malloc unwinds fully).
 Job mpirun(const std::string& args) {
   const std::string command =
       "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+      "OMPI_MCA_mca_base_component_disable_dlclose=1 "
+      "ASAN_OPTIONS=\"${ASAN_OPTIONS:-abort_on_error=1}:fast_unwind_on_malloc=0\" "
       "LSAN_OPTIONS=suppressions=" JAMSIM_LSAN_MPI " timeout -k 5 60 " JAMSIM_MPIEXEC
       " -n 2 --oversubscribe " JAMSIM_MPI_DRIVER " " +
       args + " 2>&1";
