@@ -52,8 +52,21 @@ target_link_libraries(jamsim_study PUBLIC jamsim_scenario jamsim_errors jamsim_a
 # The draws' formula rounds after each operation (docs/studies.md); a fused multiply-add would not.
 set_source_files_properties(study/draws.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
+# Studies over MPI ranks: the only target that links MPI. Without MPI the same API, a world of one
+# rank (app/study/mpi_none.cpp).
+if(JAMSIM_MPI)
+  add_library(jamsim_study_mpi STATIC study/mpi_study.cpp study/mpi_session.cpp
+              study/mpi_executor.cpp)
+  target_link_libraries(jamsim_study_mpi PRIVATE MPI::MPI_CXX)
+else()
+  add_library(jamsim_study_mpi STATIC study/mpi_study.cpp study/mpi_none.cpp)
+endif()
+target_link_libraries(jamsim_study_mpi PUBLIC jamsim_study PRIVATE jamsim_warnings Threads::Threads)
+add_library(jamsim::study_mpi ALIAS jamsim_study_mpi)
+
 jamsim_library(jamsim_cli app/cli cli/commands.cpp cli/trace_command.cpp cli/sweep_command.cpp)
-target_link_libraries(jamsim_cli PUBLIC jamsim_run jamsim_analyze jamsim_study PRIVATE fmt::fmt)
+target_link_libraries(jamsim_cli PUBLIC jamsim_run jamsim_analyze jamsim_study
+                      PRIVATE jamsim_study_mpi fmt::fmt)
 
 add_executable(jamsim cli/main.cpp)
 set_target_properties(jamsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
