@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "app/cli/commands.hpp"
@@ -17,6 +18,8 @@
 #include "app/study/exit_rule.hpp"
 #include "app/study/list_lengths.hpp"
 #include "app/study/merge.hpp"
+#include "app/study/mpi_executor.hpp"
+#include "app/study/mpi_session.hpp"
 #include "app/study/progress_line.hpp"
 #include "app/study/run_list.hpp"
 #include "app/study/stop_signals.hpp"
@@ -100,16 +103,46 @@ void print_counts(std::ostream& out, const std::string& what, const study::RowCo
                      c.ok, c.invalid, c.failed, path);
 }
 
-int run_runs(const SweepCommand& cmd, const study::Study& s, const RunPlan& plan,
-             const study::StudyRun& run, const study::StudyIdentity& id, std::ostream& out,
-             std::ostream& err) {
-  const study::RunSource source{plan.run_count(), [&plan](std::int64_t i) { return plan.run(i); }};
-  study::StopSignals stop;
+// Everything a sweep needs before it runs, read and checked on every rank alike.
+struct Prepared {
+  std::string study_text, scenario_text;
+  std::optional<study::Study> study;
+  std::optional<RunPlan> plan;
+  study::StudyRun run;
+  study::StudyIdentity id;
+  study::RunSource source;
+};
+
+void prepare(const SweepCommand& cmd, Prepared& p) {
+  std::ifstream in(cmd.study, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) throw InputError(cmd.study, 0, 0, "", "cannot read the study file");
+  p.study_text = text.str();
+  const study::Study& s = p.study.emplace(study::parse_study(p.study_text, cmd.study));
+  p.scenario_text = read_scenario(s);
+  const study::ListLengths lengths = study::list_lengths(s, p.scenario_text);
+  study::check_study(
+      s,
+      [&](const std::vector<Override>& o) { (void)parse_scenario(p.scenario_text, s.scenario, o); },
+      lengths);
+  const RunPlan& plan = p.plan.emplace(s, lengths);
+  p.run = {&plan,      s.scenario,    p.scenario_text, layout_of(s, cmd.timings),
+           cmd.traces, cmd.scenarios, cmd.command_line};
+  p.id = identity_of(s, p.study_text, p.scenario_text, cmd.version);
+  p.source = {plan.run_count(), [&plan](std::int64_t i) { return plan.run(i); }};
+}
+
+// The runs, on this machine's threads or over the MPI world (rank 0 writing the one file).
+int run_runs(const SweepCommand& cmd, const Prepared& p, const study::MpiSession& mpi,
+             std::ostream& out, std::ostream& err) {
+  const study::Study& s = *p.study;
+  const study::StopSignals stop;
   std::unique_ptr<study::ProgressLine> progress;
   study::StudyRunOptions options;
   options.out = out_path(cmd, s);
   options.resume = cmd.resume;
-  options.selection = selection_of(cmd, plan.run_count());
+  options.selection = selection_of(cmd, p.source.count);
   options.execute.jobs = cmd.jobs;
   options.execute.stop_requested = [&stop] { return stop.requested(); };
   options.execute.on_row = [&progress](const study::ExecuteCounts& c) {
@@ -120,56 +153,76 @@ int run_runs(const SweepCommand& cmd, const study::Study& s, const RunPlan& plan
     progress = std::make_unique<study::ProgressLine>(
         STDOUT_FILENO, study::ProgressLine::wanted(STDOUT_FILENO, cmd.quiet), selected, already);
   };
-  const study::StudyOutcome outcome =
-      study::run_study(options, run.layout, id, source,
-                       [&run](const study::RunPoint& p) { return study::run_point(run, p); });
+  study::MpiExecuteOptions on_ranks;
+  on_ranks.on_stop = [&err, &s] {
+    err << s.path << ": stopped by a signal; the rows written stay, `--resume` completes it\n";
+  };
+  const std::optional<study::StudyOutcome> outcome = study::run_study_mpi(
+      mpi, options, p.run.layout, p.id, p.source,
+      [&p](const study::RunPoint& point) { return study::run_point(p.run, point); }, on_ranks);
+  if (!outcome) return kExitOk;  // a rank other than 0: rank 0 reports for the study
   if (progress) progress->finish();
-  if (outcome.interrupted)
+  if (outcome->interrupted)
     err << fmt::format("{}: stopped by a signal after {} runs; `--resume` completes it\n", s.path,
-                       outcome.ran);
-  if (!cmd.quiet) print_counts(out, s.name, outcome.counts, options.out);
-  return study::study_exit_status(outcome.counts.failed, stop.signal());
+                       outcome->ran);
+  if (!cmd.quiet) print_counts(out, s.name, outcome->counts, options.out);
+  return study::study_exit_status(outcome->counts.failed, stop.signal());
+}
+
+// --list and --merge, which run nothing.
+int list_or_merge(const SweepCommand& cmd, const Prepared& p, std::ostream& out) {
+  if (cmd.list) {
+    study::write_run_list(out, *p.plan);
+    return kExitOk;
+  }
+  const std::string path = out_path(cmd, *p.study);
+  const study::RowCounts counts =
+      study::merge_results(cmd.merge, p.run.layout, p.id, p.source, path);
+  if (!cmd.quiet) print_counts(out, p.study->name, counts, path);
+  return counts.failed > 0 ? kExitRunFailed : kExitOk;
 }
 
 }  // namespace
 
 int sweep_command(const SweepCommand& cmd, std::ostream& out, std::ostream& err) {
+  std::optional<study::MpiSession> mpi;
   try {
-    std::ifstream in(cmd.study, std::ios::binary);
-    std::ostringstream study_text;
-    study_text << in.rdbuf();
-    if (!in) throw InputError(cmd.study, 0, 0, "", "cannot read the study file");
-    const study::Study s = study::parse_study(study_text.str(), cmd.study);
-    const std::string scenario_text = read_scenario(s);
-    const study::ListLengths lengths = study::list_lengths(s, scenario_text);
-    study::check_study(
-        s,
-        [&](const std::vector<Override>& o) { (void)parse_scenario(scenario_text, s.scenario, o); },
-        lengths);
-    const RunPlan plan(s, lengths);
-    if (cmd.list) {
-      study::write_run_list(out, plan);
-      return kExitOk;
-    }
-    study::StudyRun run{&plan,      s.scenario,    scenario_text,   layout_of(s, cmd.timings),
-                        cmd.traces, cmd.scenarios, cmd.command_line};
-    const study::StudyIdentity id = identity_of(s, study_text.str(), scenario_text, cmd.version);
-    if (!cmd.merge.empty()) {
-      const study::RunSource source{plan.run_count(),
-                                    [&plan](std::int64_t i) { return plan.run(i); }};
-      const std::string path = out_path(cmd, s);
-      const study::RowCounts counts = study::merge_results(cmd.merge, run.layout, id, source, path);
-      if (!cmd.quiet) print_counts(out, s.name, counts, path);
-      return counts.failed > 0 ? kExitRunFailed : kExitOk;
-    }
-    if (!cmd.traces.empty()) make_dir("--traces", cmd.traces);
-    if (!cmd.scenarios.empty()) make_dir("--scenarios", cmd.scenarios);
-    return run_runs(cmd, s, plan, run, id, out, err);
-  } catch (const InputError& e) {
-    err << e.what() << "\n";
+    mpi.emplace();
+  } catch (const study::MpiLaunchError& e) {
+    err << "jamsim sweep: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
-    err << cmd.study << ": " << e.what() << "\n";
+    err << "jamsim sweep: " << e.what() << "\n";
+    return kExitInternal;
+  }
+  // Every rank reads and checks the study; only rank 0 speaks, for all of them.
+  std::ostringstream silent;
+  std::ostream& say = mpi->root() ? err : silent;
+  Prepared p;
+  int status = kExitOk;
+  try {
+    if (mpi->parallel() && (cmd.list || !cmd.merge.empty()))
+      throw InputError(cmd.list ? "--list" : "--merge", 0, 0, "",
+                       "runs nothing: give it without mpirun");
+    prepare(cmd, p);
+    if (cmd.list || !cmd.merge.empty()) return list_or_merge(cmd, p, out);
+    if (!cmd.traces.empty()) make_dir("--traces", cmd.traces);
+    if (!cmd.scenarios.empty()) make_dir("--scenarios", cmd.scenarios);
+  } catch (const InputError& e) {
+    say << e.what() << "\n";
+    status = kExitBadInput;
+  } catch (const std::exception& e) {
+    say << cmd.study << ": " << e.what() << "\n";
+    status = kExitInternal;
+  }
+  if (!mpi->all_ready(status == kExitOk)) return status == kExitOk ? kExitBadInput : status;
+  try {
+    return run_runs(cmd, p, *mpi, mpi->root() ? out : silent, say);
+  } catch (const InputError& e) {
+    say << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    say << cmd.study << ": " << e.what() << "\n";
     return kExitInternal;
   }
 }

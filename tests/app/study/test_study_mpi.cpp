@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <string>
 
 #include "app/study/fake_study.hpp"
@@ -31,14 +33,14 @@ struct Job {
 // the ranks get OpenMPI's permission to run as root (test containers run as root) and, under the
 // sanitizers, LeakSanitizer's suppressions of libmpi's allocations kept until exit (lsan-mpi.supp
 // says why the plugins stay loaded and malloc unwinds fully).
-Job mpirun(const std::string& args) {
+Job mpirun(const std::string& args, const std::string& program = JAMSIM_MPI_DRIVER) {
   const std::string command =
       "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
       "OMPI_MCA_mca_base_component_disable_dlclose=1 "
       "ASAN_OPTIONS=\"${ASAN_OPTIONS:-abort_on_error=1}:fast_unwind_on_malloc=0\" "
       "LSAN_OPTIONS=suppressions=" JAMSIM_LSAN_MPI " timeout -k 5 60 " JAMSIM_MPIEXEC
-      " -n 2 --oversubscribe " JAMSIM_MPI_DRIVER " " +
-      args + " 2>&1";
+      " -n 2 --oversubscribe " +
+      program + " " + args + " 2>&1";
   Job job;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return job;
@@ -113,6 +115,22 @@ TEST(MpiStudy, ARankThatCannotPrepareTheStudyEndsEveryRankWithoutAHang) {
       << job.output;
   EXPECT_EQ(job.output.find("MPI_ABORT"), std::string::npos) << job.output;
   EXPECT_TRUE(dir.entries().empty()) << "nothing written";
+}
+
+// The jamsim command itself: `mpirun -n 2 jamsim sweep` writes the bytes of `jamsim sweep -j 1`.
+TEST(MpiStudy, JamsimSweepOnTwoRanksWritesTheFileOfOneJob) {
+  const test::TempDir dir;
+  const std::string study = dir.file("grid.yaml");
+  std::ofstream(study) << "name: grid\nscenario: " JAMSIM_SOURCE_DIR
+                          "/scenarios/paper-case-1.yaml\nset: {steps: 30}\ngrid:\n"
+                          "  defender.period: [1, 2, 3]\n  defender.horizon: [2, 3]\n"
+                          "replications: 2\nrandom:\n  network.x0: {uniform: [0, 5]}\n";
+  const std::string one = "sweep " + study + " -q -j 1 --out " + dir.file("one.csv");
+  ASSERT_EQ(std::system((std::string(JAMSIM_COMMAND) + " " + one).c_str()), 0);
+  const Job job = mpirun("sweep " + study + " -q --out " + dir.file("mpi.csv"), JAMSIM_COMMAND);
+  ASSERT_EQ(job.status, 0) << job.output;
+  EXPECT_EQ(slurp(dir.file("mpi.csv")), slurp(dir.file("one.csv")));
+  EXPECT_EQ(slurp(dir.file("mpi.csv.json")), slurp(dir.file("one.csv.json")));
 }
 
 }  // namespace
