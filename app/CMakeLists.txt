@@ -43,7 +43,7 @@ jamsim_library(jamsim_study app/study study/study.cpp study/study_file.cpp study
                study/draws.cpp study/run_plan.cpp study/check_study.cpp study/list_lengths.cpp
                study/run_list.cpp study/results_layout.cpp study/results_writer.cpp
                study/results_scan.cpp study/manifest.cpp study/selection.cpp study/merge.cpp
-               study/executor.cpp study/stop_signals.cpp study/progress_line.cpp
+               study/executor.cpp study/run_dispatcher.cpp study/stop_signals.cpp study/progress_line.cpp
                study/study_runner.cpp study/input_error_at.cpp study/run_metrics.cpp
                study/study_run.cpp)
 target_link_libraries(jamsim_study PUBLIC jamsim_scenario jamsim_errors jamsim_analyze

@@ -7,13 +7,13 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 #include <sstream>
 
 #include "app/cli/commands.hpp"
 #include "app/errors/input_error.hpp"
 #include "app/scenario/scenario.hpp"
+#include "app/scenario/yaml_reader.hpp"
 #include "app/study/check_study.hpp"
 #include "app/study/exit_rule.hpp"
 #include "app/study/list_lengths.hpp"
@@ -33,16 +33,22 @@ namespace {
 
 using study::RunPlan;
 
+// The base scenario's bytes (bounded like any YAML file), an error of the study's `scenario` key
+// when they cannot be read.
 std::string read_scenario(const study::Study& s) {
-  std::ifstream in(s.scenario, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in || in.bad())
+  std::string text;
+  try {
+    text = yaml::read_document_file(s.scenario);
+  } catch (const InputError& e) {
     throw InputError(s.path, s.scenario_where.line, s.scenario_where.column, "scenario",
-                     "cannot read the scenario file " + s.scenario);
-  return text.str();
+                     s.scenario + ": " + e.message());
+  }
+  if (text.size() > yaml::kMaxDocumentBytes)
+    throw InputError(s.path, s.scenario_where.line, s.scenario_where.column, "scenario",
+                     s.scenario + ": larger than the " + std::to_string(yaml::kMaxDocumentBytes) +
+                         " bytes a scenario may have");
+  return text;
 }
-
 study::StudyIdentity identity_of(const study::Study& s, const std::string& study_text,
                                  const std::string& scenario_text, const std::string& version) {
   study::StudyIdentity id;
@@ -114,11 +120,7 @@ struct Prepared {
 };
 
 void prepare(const SweepCommand& cmd, Prepared& p) {
-  std::ifstream in(cmd.study, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in) throw InputError(cmd.study, 0, 0, "", "cannot read the study file");
-  p.study_text = text.str();
+  p.study_text = yaml::read_document_file(cmd.study);
   const study::Study& s = p.study.emplace(study::parse_study(p.study_text, cmd.study));
   p.scenario_text = read_scenario(s);
   const study::ListLengths lengths = study::list_lengths(s, p.scenario_text);

@@ -4,10 +4,14 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <climits>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <utility>
 
@@ -15,6 +19,26 @@
 #include "app/text/text.hpp"
 
 namespace jamsim::yaml {
+
+std::string read_document_file(const std::string& path) {
+  const auto unreadable = [&](const char* fallback) {
+    const int err = errno;
+    return InputError(
+        path, 0, 0, "",
+        std::string("cannot read file: ") + (err != 0 ? std::strerror(err) : fallback));
+  };
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path, 0, 0, "", "cannot read file: it is a directory");
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw unreadable("it could not be opened");
+  std::string text(kMaxDocumentBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) throw unreadable("a read failed");
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return text;
+}
 
 // ---------------------------------------------------------------------------------------------
 // Text helpers

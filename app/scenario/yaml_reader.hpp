@@ -23,6 +23,11 @@ namespace jamsim::yaml {
 // (yaml-cpp needs a few hundred bytes per node). Shipped scenarios are under 1 KiB.
 inline constexpr std::size_t kMaxDocumentBytes = std::size_t{1} << 20;
 
+// The bytes of a YAML file, at most kMaxDocumentBytes + 1 of them: one past the bound is enough to
+// refuse the file, so memory stays bounded whatever its size (a device such as /dev/zero
+// included). Throws InputError naming the file when it cannot be read or is a directory.
+std::string read_document_file(const std::string& path);
+
 // Numbers in messages: %.10g for doubles.
 std::string format_number(double v);
 std::string format_number(std::int64_t v);

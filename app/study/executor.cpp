@@ -7,62 +7,9 @@
 #include <mutex>
 #include <thread>
 
+#include "app/study/run_dispatcher.hpp"
+
 namespace jamsim::study {
-
-namespace {
-
-RunResult run_guarded(const RunFunction& run, const RunPoint& point) {
-  try {
-    return run(point);
-  } catch (const std::exception& e) {
-    return RunResult{RunStatus::failed, e.what(), {}, std::nullopt};
-  } catch (...) {
-    return RunResult{RunStatus::failed, "unknown error", {}, std::nullopt};
-  }
-}
-
-class Dispatcher {
- public:
-  Dispatcher(const NextId& next_id, const ExecuteOptions& options)
-      : next_id_(next_id), options_(options) {}
-
-  std::optional<std::int64_t> claim() {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    if (error_) return std::nullopt;
-    if (options_.stop_requested && options_.stop_requested()) {
-      counts_.interrupted = true;
-      return std::nullopt;
-    }
-    return next_id_();
-  }
-
-  void written(RunStatus status) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    ++(status == RunStatus::ok        ? counts_.ok
-       : status == RunStatus::invalid ? counts_.invalid
-                                      : counts_.failed);
-    if (options_.on_row) options_.on_row(counts_);
-  }
-
-  void fail(std::exception_ptr e) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    if (!error_) error_ = std::move(e);
-  }
-
-  ExecuteCounts finish() {
-    if (error_) std::rethrow_exception(error_);
-    return counts_;
-  }
-
- private:
-  const NextId& next_id_;
-  const ExecuteOptions& options_;
-  std::mutex mutex_;
-  ExecuteCounts counts_;
-  std::exception_ptr error_;
-};
-
-}  // namespace
 
 unsigned default_jobs() {
   return std::max(1u, std::thread::hardware_concurrency());
@@ -72,7 +19,7 @@ ExecuteCounts execute(const NextId& next_id, const RunSource& source, const RunF
                       const ResultsLayout& layout, ResultsWriter& out,
                       const ExecuteOptions& options) {
   const unsigned jobs = options.jobs == 0 ? default_jobs() : options.jobs;
-  Dispatcher dispatcher(next_id, options);
+  RunDispatcher dispatcher(next_id, options);
   // Exactly `jobs` workers are posted, each looping over claimed ids: the pool never holds a
   // queue of runs, so what is in memory is bounded by `jobs` whatever the number of runs.
   const auto worker = [&] {

@@ -13,6 +13,8 @@
 #include <thread>
 #include <vector>
 
+#include "app/study/run_dispatcher.hpp"
+
 namespace jamsim::study {
 
 namespace {
@@ -92,71 +94,13 @@ void send_id(int worker, std::int64_t id) {
   MPI_Send(&id, 1, MPI_INT64_T, worker, kToWorker, MPI_COMM_WORLD);
 }
 
-RunResult run_guarded(const RunFunction& run, const RunPoint& point) {
-  try {
-    return run(point);
-  } catch (const std::exception& e) {
-    return RunResult{RunStatus::failed, e.what(), {}, std::nullopt};
-  } catch (...) {
-    return RunResult{RunStatus::failed, "unknown error", {}, std::nullopt};
-  }
-}
-
-// Rank 0's state, shared by its MPI side and its own runner thread.
-class Root {
- public:
-  Root(const NextId& next_id, const ExecuteOptions& options)
-      : next_id_(next_id), options_(options) {}
-
-  std::optional<std::int64_t> claim() {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    if (error_) return std::nullopt;
-    if (options_.stop_requested && options_.stop_requested()) {
-      counts_.interrupted = true;
-      return std::nullopt;
-    }
-    return next_id_();
-  }
-
-  void written(RunStatus status) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    ++(status == RunStatus::ok        ? counts_.ok
-       : status == RunStatus::invalid ? counts_.invalid
-                                      : counts_.failed);
-    if (options_.on_row) options_.on_row(counts_);
-  }
-
-  void fail(std::exception_ptr e) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    if (!error_) error_ = std::move(e);
-  }
-
-  // True once stop_requested said so (asked between messages too: a rank that died sends none).
-  bool stopping() {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    return counts_.interrupted || (options_.stop_requested && options_.stop_requested());
-  }
-
-  ExecuteCounts finish() {
-    if (error_) std::rethrow_exception(error_);
-    return counts_;
-  }
-
- private:
-  const NextId& next_id_;
-  const ExecuteOptions& options_;
-  std::mutex mutex_;
-  ExecuteCounts counts_;
-  std::exception_ptr error_;
-};
-
 struct Peer {
   std::int64_t given = 0, received = 0;
   bool stopped = false;
   bool done() const { return stopped && received == given + kRequestsAtStart; }
 };
 
-void take(const Message& m, int worker, Root& root, ResultsWriter& out) {
+void take(const Message& m, int worker, RunDispatcher& root, ResultsWriter& out) {
   if (m.kind == Kind::ready) return;
   if (m.kind == Kind::error)
     throw std::runtime_error("MPI rank " + std::to_string(worker) + ", run " +
@@ -167,7 +111,7 @@ void take(const Message& m, int worker, Root& root, ResultsWriter& out) {
 
 // Answers every worker's requests until each was told to stop and sent back every row. Errors
 // (a row that cannot be written, a worker's error) stop the handing out, never the answering.
-void serve_workers(const MpiSession& session, const MpiExecuteOptions& mpi, Root& root,
+void serve_workers(const MpiSession& session, const MpiExecuteOptions& mpi, RunDispatcher& root,
                    ResultsWriter& out) {
   std::vector<Peer> peers(static_cast<std::size_t>(session.size()));
   int active = session.size() - 1;
@@ -202,7 +146,7 @@ void serve_workers(const MpiSession& session, const MpiExecuteOptions& mpi, Root
   }
 }
 
-void run_locally(Root& root, const RunSource& source, const RunFunction& run,
+void run_locally(RunDispatcher& root, const RunSource& source, const RunFunction& run,
                  const ResultsLayout& layout, ResultsWriter& out) {
   try {
     while (const auto id = root.claim()) {
@@ -222,7 +166,7 @@ Executor mpi_root_executor(const MpiSession& session, const MpiExecuteOptions& m
   return [&session, mpi](const NextId& next_id, const RunSource& source, const RunFunction& run,
                          const ResultsLayout& layout, ResultsWriter& out,
                          const ExecuteOptions& options) {
-    Root root(next_id, options);
+    RunDispatcher root(next_id, options);
     std::thread local;
     if (mpi.root_runs) local = std::thread([&] { run_locally(root, source, run, layout, out); });
     serve_workers(session, mpi, root, out);

@@ -381,23 +381,7 @@ Study parse_study(const std::string& text, const std::string& path) {
 }
 
 Study load_study(const std::string& path) {
-  const auto unreadable = [&](const char* fallback) {
-    const int err = errno;
-    return InputError(
-        path, 0, 0, "",
-        std::string("cannot read file: ") + (err != 0 ? std::strerror(err) : fallback));
-  };
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(path, 0, 0, "", "cannot read file: it is a directory");
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw unreadable("it could not be opened");
-  // One byte past the bound is enough to refuse the file, so memory stays bounded.
-  std::string text(yaml::kMaxDocumentBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  if (in.bad()) throw unreadable("a read failed");
-  text.resize(static_cast<std::size_t>(in.gcount()));
+  const std::string text = yaml::read_document_file(path);
   return parse_study(text, path);
 }
 

@@ -207,6 +207,21 @@ TEST(SweepCommand, ABadStudyFileRunsNothingAndExitsTwo) {
   EXPECT_FALSE(fs::exists(dir.file("r.csv.json")));
 }
 
+// A base scenario that is a directory, missing, or endless (/dev/zero) is the study's error,
+// named at its `scenario` key, and read no further than a scenario's size bound.
+TEST(SweepCommand, AnUnreadableOrEndlessScenarioIsTheStudysErrorAtItsKey) {
+  const TempDir dir;
+  for (const std::string& scenario :
+       {std::string("/dev/zero"), dir.path(), dir.file("none.yaml")}) {
+    const std::string study = dir.file("s.yaml");
+    std::ofstream(study) << "name: s\nscenario: " << scenario << "\n";
+    const Swept s = sweep(study_cmd(study, dir.file("r.csv")));
+    EXPECT_EQ(s.status, kExitBadInput) << scenario;
+    EXPECT_THAT(s.err, HasSubstr(study + ":2:11: scenario: " + scenario + ": ")) << s.err;
+    EXPECT_FALSE(fs::exists(dir.file("r.csv")));
+  }
+}
+
 // A grown study (one more replication, a value inserted in an axis) resumed from the old file
 // runs only the new runs and ends with the file of the grown study run whole.
 TEST(SweepCommand, AGrownStudyResumesFromTheOldRows) {
