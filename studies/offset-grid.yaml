@@ -1,13 +1,14 @@
-# Staggered decisions: on the offsets scenario's ring of four agents both players re-plan every
-# 3 steps over 3-step horizons, and each player's offset ranges over 0..2, so the defender plans
-# before, with or after the attacker. Replications vary the defender's recovery cost.
+# Staggered decisions: the paper's Case 1 swarm (its graph, energies and costs) with both players
+# re-planning every 4 steps over 4-step horizons, and each player's offset in 0..3, so the defender
+# plans with the attacker or 1, 2 or 3 steps after it (mod 4). Condition (a) then holds exactly
+# where the offsets are equal (docs/analysis.md, "Offsets"). Three replications draw x0 afresh.
 name: offset-grid
-scenario: ../scenarios/offsets.yaml
-set: {steps: 90, attacker.period: 3, defender.period: 3}
+scenario: ../scenarios/paper-case-1.yaml
+set: {steps: 150, attacker.period: 4, attacker.horizon: 4, defender.period: 4, defender.horizon: 4}
 grid:
-  attacker.offset: {range: [0, 2]}
-  defender.offset: {range: [0, 2]}
+  attacker.offset: {range: [0, 3]}
+  defender.offset: {range: [0, 3]}
 replications: 3
 seed: 5
 random:
-  defender.cost.recover: {choice: [0.5, 1, 2]}
+  network.x0: {uniform: [0, 5]}
