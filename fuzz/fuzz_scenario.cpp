@@ -1,7 +1,5 @@
 // The scenario reader and loader (app/scenario): any text is either a Scenario or an InputError
-// naming the file; anything else (another exception, a crash, a hang) is a finding. The loader
-// still hangs on inputs like a lone `,` (yaml-cpp's LoadAll, issue 16 item 1): until that fix
-// lands, timeouts of that shape are expected (docs/reliability.md, "Fuzzing").
+// naming the file; anything else (another exception, a crash, a hang) is a finding.
 #include <cstddef>
 #include <cstdint>
 #include <string>

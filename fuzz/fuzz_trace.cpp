@@ -8,7 +8,6 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
@@ -72,12 +71,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::ofstream f(files.trace, std::ios::binary | std::ios::trunc);
     f.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   }
-  try {
-    read(files);
-  } catch (const nlohmann::json::exception&) {
-    // KNOWN (issue 16 items 6 and 7): a number out of range or a field of the wrong type escapes
-    // the readers as a JSON library exception (exit 1, no location). Being fixed by the typed
-    // reader; remove this catch when read() is repointed at it.
-  }
+  // Both commands read the trace with the one typed reader (app/trace/trace_record), which refuses
+  // a field of the wrong type or a number out of range with its line: no JSON library exception
+  // may escape them.
+  read(files);
   return 0;
 }

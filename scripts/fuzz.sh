@@ -10,7 +10,7 @@
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=$top/build-fuzz
-targets=(scenario plan_reply state_reply peer_endpoint hello trace)
+targets=(scenario plan_reply state_reply peer_endpoint hello trace study set)
 
 usage() {
   echo "usage: scripts/fuzz.sh TARGET|all SECONDS (targets: ${targets[*]})" >&2
@@ -26,10 +26,10 @@ else
   chosen=("$1")
 fi
 
-# Per target: the work one input may take (the scenario loader still hangs on inputs like a lone
-# `,`, issue 16 item 1, so its timeout is what reports those), and the largest input tried.
-timeout_of() { case $1 in scenario | trace) echo 5 ;; *) echo 2 ;; esac; }
-max_len_of() { case $1 in scenario | trace) echo 8192 ;; *) echo 4096 ;; esac; }
+# Per target: the work one input may take (the YAML targets parse and load whole documents, `trace`
+# runs a whole `analyze`), and the largest input tried.
+timeout_of() { case $1 in scenario | trace | study | set) echo 5 ;; *) echo 2 ;; esac; }
+max_len_of() { case $1 in scenario | trace | study) echo 8192 ;; *) echo 4096 ;; esac; }
 
 if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$top" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
