@@ -11,7 +11,6 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -97,10 +96,15 @@ TraceView view_of(const Scenario& s, const std::string& trace) {
 // "attacker: 150 decisions, 1234 tree nodes, ..." of trace --summary.
 std::pair<std::string, std::string> decisions_and_nodes(const std::string& text,
                                                         const std::string& who) {
-  std::smatch m;
-  const std::regex line(who + ": ([0-9]+) decisions, ([0-9]+) tree nodes");
-  EXPECT_TRUE(std::regex_search(text, m, line)) << text;
-  return {m[1].str(), m[2].str()};
+  // Read with a stream, not <regex>: GCC 12's <regex> trips -Wmaybe-uninitialized under ASan.
+  const std::size_t at = text.find(who + ": ");
+  EXPECT_NE(at, std::string::npos) << text;
+  if (at == std::string::npos) return {};
+  std::istringstream in(text.substr(at + who.size() + 2));
+  std::string decisions, word, nodes;
+  in >> decisions >> word >> nodes;
+  EXPECT_EQ(word, "decisions,") << text;
+  return {decisions, nodes};
 }
 
 // The first step from which the step records' states are one group to the end.
