@@ -55,9 +55,13 @@ void read(const Files& files) {
   listing.from = 1;
   const jamsim::TraceCommand summary{files.trace,  {},           std::nullopt,
                                      std::nullopt, std::nullopt, true};
+  jamsim::AnalyzeCommand analyze;
+  analyze.scenario = files.scenario;
+  analyze.trace = files.trace;
+  analyze.json = true;
   const int statuses[] = {jamsim::trace_command(listing, out, err),
                           jamsim::trace_command(summary, out, err),
-                          jamsim::analyze_command({files.scenario, files.trace, true}, out, err)};
+                          jamsim::analyze_command(analyze, out, err)};
   for (const int status : statuses)
     if (status != jamsim::kExitOk && status != jamsim::kExitBadInput) __builtin_trap();
 }
