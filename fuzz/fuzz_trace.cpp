@@ -14,19 +14,9 @@
 #include "app/analyze/analyze.hpp"
 #include "app/cli/commands.hpp"
 
-namespace {
+#include "base_scenario.hpp"
 
-// The scenario the golden trace tests/golden/traces/paper-case-1.trace.jsonl was written for, so
-// seeds from it get past analyze's graph check into the per-event checks.
-constexpr const char* kScenario = R"(name: paper-case-1
-steps: 150
-network: {agents: 3, edges: [[0, 1], [1, 2]], weights: 0.25, x0: [1, 2, 4], link: {model: binary}}
-utility: {a: 1, b: 0}
-attacker: {mode: edge, strategy: rolling-horizon, energy: {kappa: 1.5, rho: 1.5},
-           cost: {normal: 1, strong: 2}, horizon: 3, period: 1}
-defender: {strategy: rolling-horizon, energy: {kappa: 0.5, rho: 0.5}, cost: {recover: 1},
-           horizon: 2, period: 2}
-)";
+namespace {
 
 std::string scratch(const char* suffix) {
   return (std::filesystem::temp_directory_path() /
@@ -37,7 +27,9 @@ std::string scratch(const char* suffix) {
 struct Files {
   std::string scenario = scratch(".yaml");
   std::string trace = scratch(".trace.jsonl");
-  Files() { std::ofstream(scenario) << kScenario; }
+  // The shipped scenario the golden trace tests/golden/traces/paper-case-1.trace.jsonl was written
+  // for, so seeds from it get past analyze's graph check into the per-event checks.
+  Files() { std::ofstream(scenario) << jamsim::fuzzing::base_scenario(); }
   ~Files() {
     std::error_code ec;
     std::filesystem::remove(scenario, ec);
