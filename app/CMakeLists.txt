@@ -23,7 +23,8 @@ jamsim_library(jamsim_cosim app/cosim cosim/hello.cpp cosim/listener.cpp cosim/p
 target_link_libraries(jamsim_cosim PUBLIC jamsim_scenario jamsim_agents_process Boost::boost
                       nlohmann_json::nlohmann_json Threads::Threads)
 
-jamsim_library(jamsim_trace app/trace trace/recorder.cpp trace/line_writer.cpp trace/trace_record.cpp)
+jamsim_library(jamsim_trace app/trace trace/recorder.cpp trace/line_writer.cpp trace/trace_record.cpp
+               trace/trace_diff.cpp trace/trace_diff_fields.cpp trace/trace_diff_report.cpp)
 target_link_libraries(jamsim_trace PUBLIC jamsim_cosim jamsim_players_process
                       nlohmann_json::nlohmann_json fmt::fmt PRIVATE jamsim_version)
 
@@ -64,7 +65,8 @@ endif()
 target_link_libraries(jamsim_study_mpi PUBLIC jamsim_study PRIVATE jamsim_warnings Threads::Threads)
 add_library(jamsim::study_mpi ALIAS jamsim_study_mpi)
 
-jamsim_library(jamsim_cli app/cli cli/commands.cpp cli/trace_command.cpp cli/sweep_command.cpp)
+jamsim_library(jamsim_cli app/cli cli/commands.cpp cli/trace_command.cpp cli/trace_diff_command.cpp
+               cli/sweep_command.cpp)
 target_link_libraries(jamsim_cli PUBLIC jamsim_run jamsim_analyze jamsim_study
                       PRIVATE jamsim_study_mpi fmt::fmt)
 

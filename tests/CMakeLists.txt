@@ -51,6 +51,7 @@ jamsim_test(app/cosim/test_cosim.cpp jamsim_cli)
 jamsim_test(app/cosim/test_hello.cpp jamsim_cosim)
 jamsim_test(app/trace/test_trace_io.cpp jamsim_cli jamsim_version)
 jamsim_test(app/trace/test_recorder.cpp jamsim_run jamsim_version)
+jamsim_test(app/trace/test_trace_diff.cpp jamsim_trace)
 jamsim_test(app/run/test_golden_traces.cpp jamsim_run)
 jamsim_test(app/run/test_planner_limits.cpp jamsim_cli)
 jamsim_test(app/run/test_plots.cpp jamsim_run)
@@ -103,6 +104,7 @@ jamsim_test(app/cli/test_error_kinds.cpp jamsim_cli)
 jamsim_test(app/cli/test_input_boundary.cpp jamsim_cli jamsim_version)
 jamsim_test(app/cli/test_set_option.cpp jamsim_cli)
 jamsim_test(app/cli/test_sweep_command.cpp jamsim_cli)
+jamsim_test(app/cli/test_trace_diff_command.cpp jamsim_cli)
 
 # A test file not listed above still builds and runs (against the whole application), so a new
 # test is never silently skipped; list it above with its smallest library.

@@ -41,6 +41,15 @@ struct TraceCommand {
 };
 int trace_command(const TraceCommand& cmd, std::ostream& out, std::ostream& err);
 
+// `jamsim trace diff A B` (docs/trace.md, "Comparing two traces"): 0 when the traces agree, 1 when
+// they differ (like diff), 2 when either is not a readable trace.
+struct TraceDiffCommand {
+  std::string a;
+  std::string b;
+  bool json = false;
+};
+int trace_diff_command(const TraceDiffCommand& cmd, std::ostream& out, std::ostream& err);
+
 // `jamsim sweep STUDY` (docs/studies.md): 0 when every run is ok or invalid, 3 when some failed,
 // 2 for a bad study file (nothing run), 1 when a file cannot be written, 128 + a signal's number
 // when SIGINT or SIGTERM stopped it (`--resume` completes it).

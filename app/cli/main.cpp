@@ -71,7 +71,8 @@ int main(int argc, char** argv) {
   std::int64_t to = 0;
   std::string player;
   auto* trace_cmd = app.add_subcommand("trace", "filter or summarise a trace");
-  trace_cmd->add_option("file", trace.file, "trace file")->required();
+  // Not required() for CLI11: a required positional would take `diff` as the file's name.
+  trace_cmd->add_option("file", trace.file, "trace file");
   trace_cmd->add_option("--type", trace.types, "event types to keep (repeatable)");
   auto* player_opt = trace_cmd->add_option("--player", player, "attacker or defender")
                          ->check(CLI::IsMember({"attacker", "defender"}));
@@ -79,6 +80,17 @@ int main(int argc, char** argv) {
       trace_cmd->add_option("--from", from, "first step to keep")->check(kFitsSixtyFourBits);
   auto* to_opt = trace_cmd->add_option("--to", to, "last step to keep")->check(kFitsSixtyFourBits);
   trace_cmd->add_flag("--summary", trace.summary, "decision counts, energy, waste and clusters");
+  jamsim::TraceDiffCommand trace_diff;
+  auto* diff_cmd = trace_cmd->add_subcommand(
+      "diff",
+      "the first record where two traces differ, and the decisions behind it (exit 0 "
+      "same, 1 different, 2 bad input; docs/trace.md, \"Comparing two traces\")");
+  diff_cmd->add_option("a", trace_diff.a, "first trace")->required();
+  diff_cmd->add_option("b", trace_diff.b, "second trace")->required();
+  diff_cmd->add_flag("--json", trace_diff.json, "print a JSON document instead of the report");
+  trace_cmd->final_callback([&] {
+    if (!*diff_cmd && trace.file.empty()) throw CLI::RequiredError("file");
+  });
 
   jamsim::AnalyzeCommand analyze;
   auto* analyze_cmd =
@@ -141,6 +153,7 @@ int main(int argc, char** argv) {
     if (*validate_cmd)
       return printed(
           jamsim::validate_command(validate_path, overrides(validate_sets), std::cout, std::cerr));
+    if (*diff_cmd) return printed(jamsim::trace_diff_command(trace_diff, std::cout, std::cerr));
     if (*trace_cmd) {
       if (*player_opt) trace.player = player;
       if (*from_opt) trace.from = from;
