@@ -4,6 +4,7 @@
 
 #include <array>
 #include <deque>
+#include <limits>
 #include <tuple>
 #include <utility>
 
@@ -13,6 +14,7 @@ namespace {
 using Json = TraceRecord::Json;
 
 constexpr std::size_t kListedFields = 20;
+constexpr std::size_t kKeptJams = 1024;
 
 // Where a record falls within its step (MODEL.md section 5), so that of two records at one place
 // in the traces, the earlier is the one the other trace lacks.
@@ -132,7 +134,8 @@ class Walk {
     } else if (t == "jam") {
       if (jams_k_ != k) jams_.clear();
       jams_k_ = k;
-      jams_.push_back(lines);
+      // One per edge whose jamming changed; an edited trace may repeat them: keep a bounded few.
+      if (jams_.size() < kKeptJams) jams_.push_back(lines);
     } else if (t == "decision") {
       const std::string player = r.string_or("player", "");
       if (player != "attacker" && player != "defender") return;
@@ -183,6 +186,8 @@ class Walk {
           in.differs = true;
           in.fields.push_back(f);
         }
+    } else if (k == std::numeric_limits<std::int64_t>::min()) {
+      in.note = "no step precedes it";  // an edited trace: k - 1 does not exist
     } else if (last_step_ && last_step_->k == k - 1) {
       in.record = *last_step_;
     } else {
@@ -258,7 +263,9 @@ class Walk {
     if (const Kept* d = covering(player, k)) {
       c.decision = d->ref;
       const Json& plan = d->record.contains("plan") ? d->record["plan"] : Json();
-      const auto i = static_cast<std::size_t>(k - d->ref.k);
+      // In unsigned arithmetic: k >= d->ref.k, and any two steps of an edited trace may be far
+      // apart.
+      const auto i = static_cast<std::uint64_t>(k) - static_cast<std::uint64_t>(d->ref.k);
       if (plan.is_array() && i < plan.size()) c.decision->planned = plan[i];
       c.inputs = d->inputs;
     }
