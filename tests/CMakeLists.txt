@@ -105,6 +105,9 @@ jamsim_test(app/cli/test_input_boundary.cpp jamsim_cli jamsim_version)
 jamsim_test(app/cli/test_set_option.cpp jamsim_cli)
 jamsim_test(app/cli/test_sweep_command.cpp jamsim_cli)
 jamsim_test(app/cli/test_trace_diff_command.cpp jamsim_cli)
+# The command line itself too: `diff` must reach the subcommand, not `trace`'s FILE.
+add_dependencies(test_trace_diff_command jamsim)
+target_compile_definitions(test_trace_diff_command PRIVATE JAMSIM_COMMAND="$<TARGET_FILE:jamsim>")
 
 # A test file not listed above still builds and runs (against the whole application), so a new
 # test is never silently skipped; list it above with its smallest library.

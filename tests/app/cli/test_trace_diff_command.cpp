@@ -3,7 +3,9 @@
 // and a file that is not a readable trace is bad input (exit 2, file and line).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -105,6 +107,23 @@ TEST_F(TraceDiffCommandTest, BadInputExitsTwoNamingTheFileAndTheLine) {
   const test::Ran directory = diff(a, dir_.path());
   EXPECT_EQ(directory.status, 2);
   EXPECT_THAT(directory.err, HasSubstr("is a directory"));
+}
+
+// The exit status of the jamsim executable given these arguments, its output discarded.
+int jamsim_exit(const std::string& args) {
+  const int status =
+      std::system((std::string(JAMSIM_COMMAND) + " " + args + " >/dev/null 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST_F(TraceDiffCommandTest, TheCommandLineReachesDiffAndStillTakesATraceFile) {
+  const std::string a = run("a.jsonl", "jamsim run", false);
+  const std::string b = run("b.jsonl", "jamsim run", false, {"steps=5"});
+  EXPECT_EQ(jamsim_exit("trace diff " + a + " " + a), 0);
+  EXPECT_EQ(jamsim_exit("trace diff --json " + a + " " + b), 1);
+  EXPECT_EQ(jamsim_exit("trace diff " + a), 2);
+  EXPECT_EQ(jamsim_exit("trace " + a + " --summary"), 0);
+  EXPECT_EQ(jamsim_exit("trace"), 2);
 }
 
 }  // namespace
