@@ -322,14 +322,15 @@ class Walk {
     Divergence d;
     d.kind = Divergence::Kind::missing;
     d.lines = {a.line(), b.line()};
-    d.a = ref_of(a, d.lines);
-    d.b = ref_of(b, d.lines);
+    d.a = ref_of(a, {a.line(), 0});
+    d.b = ref_of(b, {0, b.line()});
     const bool a_first = std::make_tuple(a.integer_or("k", 0), phase_of(a)) <
                          std::make_tuple(b.integer_or("k", 0), phase_of(b));
     const TraceRecord& extra = a_first ? a : b;
     d.missing_from = a_first ? 'B' : 'A';
     const LinePair lines = a_first ? LinePair{a.line(), 0} : LinePair{0, b.line()};
-    d.causes = causes_of(extra, lines, {});
+    // A step record one trace lacks is no player's doing: only the decisions and actions have one.
+    if (extra.type() != "step") d.causes = causes_of(extra, lines, {});
     result_.first = std::move(d);
   }
 

@@ -168,9 +168,22 @@ TEST_F(TraceDiffTest, AMissingRecordIsNamedWithTheTraceThatLacksIt) {
   EXPECT_EQ(d.first->b->type, "step");
   ASSERT_EQ(d.first->causes.size(), 1u);
   EXPECT_EQ(d.first->causes[0].player, "defender");
+  EXPECT_EQ(d.first->a->lines.b, 0);  // the recovery is in A only
   // The same record extra in B is missing from A.
   const TraceDiff swapped = diff_traces(write("b2.jsonl", lines), kGolden);
   EXPECT_EQ(swapped.first->missing_from, 'A');
+}
+
+TEST_F(TraceDiffTest, AMissingStepRecordIsNamedWithoutAPlayerBehindIt) {
+  auto lines = golden_lines();
+  lines.erase(lines.begin() + 7);  // the step of k=1
+  const TraceDiff d = against_golden(write("b.jsonl", lines));
+  ASSERT_TRUE(d.first);
+  EXPECT_EQ(d.first->kind, Divergence::Kind::missing);
+  EXPECT_EQ(d.first->missing_from, 'B');
+  EXPECT_EQ(d.first->a->type, "step");
+  EXPECT_EQ(d.first->a->k, 1);
+  EXPECT_TRUE(d.first->causes.empty());
 }
 
 TEST_F(TraceDiffTest, ATruncatedTraceEndsFirstWithTheReadersWarning) {
