@@ -36,6 +36,12 @@ jamsim_library(jamsim_analyze app/analyze analyze/analyze.cpp analyze/paper_fact
                analyze/report_text.cpp analyze/run_theory.cpp)
 target_link_libraries(jamsim_analyze PUBLIC jamsim_trace PRIVATE fmt::fmt)
 
+# `jamsim view` (docs/viewer.md): the page built from viewer/ at build time and compiled in.
+include(${CMAKE_SOURCE_DIR}/cmake/JamsimViewer.cmake)
+jamsim_library(jamsim_view app/view view/view_command.cpp view/page_data.cpp ${JAMSIM_VIEWER_SOURCE})
+target_link_libraries(jamsim_view PUBLIC jamsim_trace PRIVATE jamsim_run fmt::fmt
+                      nlohmann_json::nlohmann_json)
+
 # Studies (`jamsim sweep`, docs/studies.md): the study file, its runs' points, seeds and draws; the
 # results file, its manifest, resume, selections, merge and the executor; each run's metrics (its summary and the theory's side).
 jamsim_library(jamsim_study app/study study/study.cpp study/study_file.cpp study/canonical.cpp
@@ -70,4 +76,4 @@ target_link_libraries(jamsim_cli PUBLIC jamsim_run jamsim_analyze jamsim_study
 
 add_executable(jamsim cli/main.cpp)
 set_target_properties(jamsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_link_libraries(jamsim PRIVATE jamsim_cli jamsim_version CLI11::CLI11 jamsim_warnings)
+target_link_libraries(jamsim PRIVATE jamsim_cli jamsim_view jamsim_version CLI11::CLI11 jamsim_warnings)

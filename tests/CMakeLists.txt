@@ -98,6 +98,7 @@ if(JAMSIM_MPI)
 endif()
 set_property(GLOBAL APPEND PROPERTY JAMSIM_LISTED_TESTS
              ${CMAKE_CURRENT_SOURCE_DIR}/app/study/test_study_mpi.cpp)
+jamsim_test(app/view/test_view_command.cpp jamsim_view)
 jamsim_test(app/cli/test_commands.cpp jamsim_cli)
 jamsim_test(app/cli/test_error_kinds.cpp jamsim_cli)
 jamsim_test(app/cli/test_input_boundary.cpp jamsim_cli jamsim_version)
@@ -129,6 +130,17 @@ add_test(NAME Install.ScratchProjectBuildsAStrategyAgainstTheInstalledPackage
                  ${JAMSIM_SCRATCH_FLAGS})
 set_tests_properties(Install.ScratchProjectBuildsAStrategyAgainstTheInstalledPackage
                      PROPERTIES TIMEOUT 300)
+
+# The viewer's page in a real browser (tests/browser, docs/viewer.md): Debian's Chromium driven by
+# python3-selenium (Debian's python3, where apt installs selenium). Skipped (exit 77), not passed,
+# where Chromium, chromedriver or selenium is missing or jamsim was built without the viewer.
+find_program(JAMSIM_SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(JAMSIM_SYSTEM_PYTHON3 NAMES python3)
+add_test(NAME Browser.ViewerPagesInHeadlessChromium
+         COMMAND ${JAMSIM_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/browser/test_viewer.py
+                 $<TARGET_FILE:jamsim> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/browser)
+set_tests_properties(Browser.ViewerPagesInHeadlessChromium PROPERTIES LABELS browser
+                     SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
 
 # Formatting is part of the suite where clang-format is installed (scripts/setup.sh installs it).
 find_program(JAMSIM_CLANG_FORMAT NAMES clang-format-14 clang-format)

@@ -1,4 +1,4 @@
-// The jamsim command line: run, validate, trace, analyze.
+// The jamsim command line: run, validate, trace, analyze, sweep, view.
 #include <CLI/CLI.hpp>
 
 #include <cerrno>
@@ -11,6 +11,7 @@
 #include "app/cli/commands.hpp"
 #include "app/scenario/overrides.hpp"
 #include "app/version.hpp"
+#include "app/view/view_command.hpp"
 
 namespace {
 
@@ -112,6 +113,14 @@ int main(int argc, char** argv) {
   sweep_cmd->add_flag("--timings", sweep.timings, "a wall_seconds column (rows then differ)");
   sweep_cmd->add_flag("-q,--quiet", sweep.quiet, "no progress line and no summary");
 
+  jamsim::ViewCommand view;
+  auto* view_cmd = app.add_subcommand(
+      "view", "write a trace as one self-contained HTML page to explore (docs/viewer.md)");
+  view_cmd->add_option("trace", view.trace, "trace file (JSON Lines)")->required();
+  view_cmd->add_option("--out", view.out, "the page (default: the trace's name with .html)");
+  view_cmd->add_option("--scenario", view.scenario,
+                       "the trace's scenario file, shown in the page (checked by its sha1)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -147,6 +156,7 @@ int main(int argc, char** argv) {
       if (*to_opt) trace.to = to;
       return printed(jamsim::trace_command(trace, std::cout, std::cerr));
     }
+    if (*view_cmd) return printed(jamsim::view_command(view, std::cout, std::cerr));
     if (*sweep_cmd) return printed(jamsim::sweep_command(sweep, std::cout, std::cerr));
     if (*analyze_cmd) {
       analyze.overrides = overrides(analyze_sets);
