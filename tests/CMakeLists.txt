@@ -99,6 +99,13 @@ endif()
 set_property(GLOBAL APPEND PROPERTY JAMSIM_LISTED_TESTS
              ${CMAKE_CURRENT_SOURCE_DIR}/app/study/test_study_mpi.cpp)
 jamsim_test(app/view/test_view_command.cpp jamsim_view)
+# `jamsim view` as a build without Node.js has it (app/view/no_viewer.cpp), built in every build.
+add_library(jamsim_view_none STATIC ${CMAKE_SOURCE_DIR}/app/view/view_command.cpp
+            ${CMAKE_SOURCE_DIR}/app/view/page_data.cpp ${CMAKE_SOURCE_DIR}/app/view/no_viewer.cpp)
+target_include_directories(jamsim_view_none PUBLIC ${CMAKE_BINARY_DIR}/include/jamsim_view)
+target_link_libraries(jamsim_view_none PUBLIC jamsim_trace PRIVATE jamsim_run fmt::fmt
+                      nlohmann_json::nlohmann_json jamsim_warnings)
+jamsim_test(app/view/test_view_without_viewer.cpp jamsim_view_none)
 jamsim_test(app/cli/test_commands.cpp jamsim_cli)
 jamsim_test(app/cli/test_error_kinds.cpp jamsim_cli)
 jamsim_test(app/cli/test_input_boundary.cpp jamsim_cli jamsim_version)

@@ -101,8 +101,9 @@ std::string default_page_path(const std::string& trace) {
 int view_command(const ViewCommand& cmd, std::ostream& out, std::ostream& err) {
   const std::string_view page = viewer_page();
   if (page.empty() || page.find(kViewerDataMarker) == std::string_view::npos) {
-    err << "jamsim view: this jamsim was built without the viewer (Node.js and viewer/node_modules "
-           "were missing at build time: run scripts/setup.sh, then build again)\n";
+    err << "jamsim view: this jamsim was built without the viewer (Node.js or viewer/node_modules "
+           "was missing at build time, or JAMSIM_VIEWER=OFF): run scripts/setup.sh, then build "
+           "again\n";
     return kExitInternal;
   }
   const std::string path = cmd.out.empty() ? default_page_path(cmd.trace) : cmd.out;

@@ -23,7 +23,7 @@ import synthetic_trace  # noqa: E402
 SKIP = 77
 JAMSIM, SOURCE, OUT = (sys.argv[1:4] + [None, None, None])[:3]
 STATE_RGB = {"up": (154, 165, 177), "normal": (240, 150, 0), "strong": (215, 38, 61),
-             "recovered": (30, 120, 220), "wasted": (142, 68, 173), "jammed-up": (230, 205, 80)}
+             "recovered": (30, 120, 220), "wasted": (142, 68, 173), "jammed-up": (188, 189, 34)}
 
 
 def skip(why):
@@ -239,6 +239,30 @@ class ViewerTest(unittest.TestCase):
         self.assertEqual(self.k(), d["k"])
         planned = next(a["recover"] for a in d["plan"] if a["k"] == d["k"])
         self.assertEqual(self.js("return jamsimView.highlighted()"), sorted(planned))
+        self.assert_no_console_error()
+
+    def test_a_second_trace_opens_beside_the_first_with_its_first_divergence_marked(self):
+        trace, html = Pages.page("paper-case-1")
+        with open(trace, encoding="utf-8") as f:
+            lines = f.read().splitlines(keepends=True)
+        at = next(i for i, line in enumerate(lines) if line.startswith('{"type":"step","k":20,'))
+        step = json.loads(lines[at])
+        step["z"] += 1.0
+        lines[at] = json.dumps(step, separators=(",", ":")) + "\n"
+        other = os.path.join(OUT, "paper-case-1-changed.trace.jsonl")
+        with open(other, "w", encoding="utf-8") as f:
+            f.writelines(lines)
+        self.open(html)
+        self.browser.find_element("id", "compare-file").send_keys(other)
+        for _ in range(100):
+            if self.js("return document.body.dataset.compared"):
+                break
+            time.sleep(0.05)
+        self.assertEqual(self.js("return document.body.dataset.compared"), "20")
+        text = self.browser.find_element("id", "compare-text").text
+        self.assertIn(f"First divergence at line {at + 1} (a step record, k = 20)", text)
+        self.assertIn("z:", text)
+        self.assertTrue(self.browser.find_element("id", "network-b").is_displayed())
         self.assert_no_console_error()
 
     def test_a_record_the_page_cannot_draw_is_named_in_the_page(self):

@@ -17,28 +17,34 @@ function differingFields(a, b) {
   return [...keys].filter((key) => JSON.stringify(a[key]) !== JSON.stringify(b[key]));
 }
 
-// The first divergence of two models, or null when they agree.
+// The header fields that differ (besides the ignored ones), and the first divergence after the
+// header: so two runs of different scenarios still show where their runs part.
 export function firstDivergence(a, b) {
+  const ha = canonical(a.records[0].rec);
+  const hb = canonical(b.records[0].rec);
+  const header = differingFields(ha, hb);
   const n = Math.min(a.records.length, b.records.length);
   let lastK = 0;
-  for (let i = 0; i < n; ++i) {
+  for (let i = 1; i < n; ++i) {
     const ra = canonical(a.records[i].rec);
     const rb = canonical(b.records[i].rec);
     if (typeof ra.k === 'number') lastK = ra.k;
     const fields = differingFields(ra, rb);
     if (fields.length)
-      return { line: a.records[i].line, k: typeof ra.k === 'number' ? ra.k : lastK, type: ra.type, fields, a: ra, b: rb };
+      return { header, line: a.records[i].line, k: typeof ra.k === 'number' ? ra.k : lastK, type: ra.type, fields, a: ra, b: rb };
   }
-  if (a.records.length === b.records.length) return null;
-  const longer = a.records.length > n ? 'first' : 'second';
-  return { line: n + 1, k: lastK, type: 'end', fields: [], note: `the ${longer} trace has more records` };
+  if (a.records.length === b.records.length) return header.length ? { header, type: 'none' } : null;
+  const longer = a.records.length > n ? 'this' : 'the other';
+  return { header, line: n + 1, k: lastK, type: 'end', fields: [], note: `${longer} trace has more records` };
 }
 
 export function describeDivergence(d) {
   if (!d) return 'The two traces agree record for record (command lines and wall times aside).';
-  if (d.type === 'end') return `The traces agree up to line ${d.line - 1}; then ${d.note}.`;
+  const head = d.header.length ? `The headers differ in ${d.header.join(', ')}. ` : '';
+  if (d.type === 'none') return `${head}Every record after the header agrees.`;
+  if (d.type === 'end') return `${head}The records agree up to line ${d.line - 1}; then ${d.note}.`;
   const show = (r) => d.fields.map((f) => `${f}: ${JSON.stringify(r[f])}`).join('; ');
-  return `First divergence at line ${d.line} (a ${d.type} record, k = ${d.k}). This trace: ${show(d.a)}. The other: ${show(d.b)}.`;
+  return `${head}First divergence at line ${d.line} (a ${d.type} record, k = ${d.k}). This trace: ${show(d.a)}. The other: ${show(d.b)}.`;
 }
 
 // Reads a trace file the user picked (works from file://: no fetch).

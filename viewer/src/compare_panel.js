@@ -12,13 +12,14 @@ export function setupCompare(viewer) {
     const same = model.agents === viewer.model.agents && model.edges.length === viewer.model.edges.length;
     const d = firstDivergence(viewer.model, model);
     text.textContent = describeDivergence(d) + (same ? '' : ' (the networks differ: the second is not drawn)');
-    viewer.timeline.divergenceK = d ? d.k : null;
+    viewer.timeline.divergenceK = d && d.k !== undefined ? d.k : null;
     state.other = model;
     canvas.parentElement.hidden = !same;
     if (same) {
       state.view = new NetworkView(canvas, model, viewer.network.points);
       state.view.setDim(viewer.network.dim, viewer.network.range);
     }
+    document.body.dataset.compared = d && d.k !== undefined ? String(d.k) : 'none';
     viewer.render();
   };
   input.addEventListener('change', () => {

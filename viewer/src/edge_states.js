@@ -31,7 +31,7 @@ export const STATE_RGB = [
   [215, 38, 61],
   [30, 120, 220],
   [142, 68, 173],
-  [230, 205, 80],
+  [188, 189, 34],
 ];
 export const STATE_CSS = STATE_RGB.map(([r, g, b]) => `rgb(${r},${g},${b})`);
 

@@ -61,8 +61,8 @@ export class NetworkView {
     const states = this.model.edgeState.subarray(i * m, (i + 1) * m);
     const thin = m > 150 ? 1 : 1.5;
     if (this.highlight) {
-      ctx.strokeStyle = 'rgba(255, 215, 0, 0.55)';
-      ctx.lineWidth = 9;
+      ctx.strokeStyle = 'rgba(0, 200, 90, 0.45)';
+      ctx.lineWidth = 14;
       ctx.beginPath();
       for (const e of this.highlight) this.segment(ctx, e);
       ctx.stroke();

@@ -12,6 +12,12 @@ export function showLegend(host) {
     item.append(sw, document.createTextNode(label));
     host.appendChild(item);
   });
+  const plan = document.createElement('span');
+  plan.className = 'legend-item';
+  const halo = document.createElement('i');
+  halo.className = 'halo';
+  plan.append(halo, document.createTextNode('planned by the selected decision (halo)'));
+  host.appendChild(plan);
 }
 
 function fmt(v) {
