@@ -2,6 +2,7 @@
 size, the same for the same arguments, without running the planner (a big run would take minutes).
 Agents on a ring plus chords; each step jams and recovers a few edges by a fixed rule."""
 import json
+import math
 import random
 
 
@@ -16,7 +17,7 @@ def _edges(agents, count, rnd):
     return edges[:count]
 
 
-def _step(k, edges, x, rnd, totals):
+def _step(k, edges, x, rnd, totals, down_field):
     m = len(edges)
     normal = sorted(rnd.sample(range(m), min(m, 12)))
     strong = sorted(e for e in rnd.sample(range(m), min(m, 6)) if e not in normal)
@@ -28,8 +29,9 @@ def _step(k, edges, x, rnd, totals):
     totals["W"] += sum(1 for e in recover if e not in normal)
     for i in range(len(x)):
         x[i] = round(0.98 * x[i] + 0.02 * rnd.random(), 9)
+    links = {"down": sorted(down)} if down_field else {"active": active}
     return {"type": "step", "k": k, "normal": normal, "strong": strong, "recover": recover,
-            "active": active, "x": list(x), "z": round(sum(v * v for v in x), 6), "c": -1.0,
+            **links, "x": list(x), "z": round(sum(v * v for v in x), 6), "c": -1.0,
             "components": 1, "spent_A": float(totals["A"]), "spent_D": float(totals["D"]),
             "supply_A": 20.0 * (k + 1), "supply_D": 8.0 * (k + 1), "wasted_D": float(totals["W"])}
 
@@ -41,8 +43,10 @@ def _decision(k, player, horizon):
             "window": [k, k + horizon - 1], "commit": [k, k + horizon - 1], "plan": plan}
 
 
-def write(path, steps, agents, edge_count, seed=1):
-    """Writes the trace; returns its size in bytes."""
+def write(path, steps, agents, edge_count, seed=1, down_field=False, positions=False):
+    """Writes the trace; returns its size in bytes. down_field: step records name the edges that are
+    down (`down`) instead of those that are up (`active`), as big graphs' traces may; positions: the
+    header places the agents on a spiral."""
     rnd = random.Random(seed)
     edges = _edges(agents, edge_count, rnd)
     x = [round(rnd.uniform(0, 10), 9) for _ in range(agents)]
@@ -53,6 +57,9 @@ def write(path, steps, agents, edge_count, seed=1):
               "command": "tests/browser/synthetic_trace.py", "steps": steps, "agents": agents,
               "edges": edges, "dim": 1, "x0": list(x), "mode": "edge", "link": "binary",
               "attacker": player, "defender": dict(player, kappa=8.0, rho=8.0)}
+    if positions:
+        header["positions"] = [[round(i * math.cos(i / 3), 3), round(i * math.sin(i / 3), 3)]
+                               for i in range(agents)]
     totals = {"A": 0, "D": 0, "W": 0}
     size = 0
     with open(path, "w", encoding="utf-8") as out:
@@ -66,7 +73,7 @@ def write(path, steps, agents, edge_count, seed=1):
             if k % 5 == 0:
                 put(_decision(k, "attacker", 5))
                 put(_decision(k, "defender", 5))
-            put(_step(k, edges, x, rnd, totals))
+            put(_step(k, edges, x, rnd, totals, down_field))
         put({"type": "summary", "k": steps, "steps": steps, "complete": True, "window": 10,
              "clusters": 1, "cluster_members": [list(range(agents))], "state_groups": 1,
              "state_group_members": [list(range(agents))], "cluster_tol": 1e-6, "x_final": x,

@@ -71,7 +71,7 @@ def read_trace(path):
 def expected_state(step, e):
     """The link state of edge e at a step, for the binary link model (docs/viewer.md)."""
     jammed = e in step["normal"] or e in step["strong"]
-    up = e in step["active"]
+    up = e in step["active"] if "active" in step else e not in step["down"]
     if e in step["recover"]:
         return "recovered" if jammed and up else "wasted"
     if not jammed:
@@ -297,11 +297,31 @@ class ViewerTest(unittest.TestCase):
         self.assertIn(f"{bad}:4:", r.stderr)
         self.assertFalse(os.path.exists(page))
 
-    def test_scrubbing_1000_steps_of_300_edges_stays_above_30_frames_per_second(self):
+    def synthetic_1000x300(self):
+        """A 1,000-step, 300-edge trace whose step records carry `down`, as big graphs' may, and whose
+        header has `positions`; and its page."""
         trace = os.path.join(OUT, "synthetic-1000x300.trace.jsonl")
-        synthetic_trace.write(trace, steps=1000, agents=100, edge_count=300)
         html = os.path.join(OUT, "synthetic-1000x300.html")
-        jamsim("view", trace, "--out", html)
+        if not Pages.made.get("synthetic-1000x300"):
+            synthetic_trace.write(trace, steps=1000, agents=100, edge_count=300, down_field=True,
+                                  positions=True)
+            jamsim("view", trace, "--out", html)
+            Pages.made["synthetic-1000x300"] = (trace, html)
+        return trace, html
+
+    def test_a_big_graphs_down_field_and_the_headers_positions_are_used(self):
+        trace, html = self.synthetic_1000x300()
+        steps = [r for r in read_trace(trace) if r["type"] == "step"]
+        self.open(html)
+        self.assertIn("the trace header", self.browser.find_element("id", "layout-source").text)
+        for k in (0, 499, 999):
+            states = self.js("return jamsimView.model.edges.map((_, e) => jamsimView.edgeState("
+                             "arguments[0], e))", k)
+            self.assertEqual(states, [expected_state(steps[k], e) for e in range(300)], f"step {k}")
+        self.assert_no_console_error()
+
+    def test_scrubbing_1000_steps_of_300_edges_stays_above_30_frames_per_second(self):
+        _, html = self.synthetic_1000x300()
         # A laptop's window (the whole page at once is 1400 x 1900 elsewhere in these tests); the
         # best of three runs of 300 frames, as the machine is shared (docs/performance.md).
         self.browser.set_window_size(1280, 900)
