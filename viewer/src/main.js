@@ -163,6 +163,9 @@ function api(v) {
     k: () => (m.steps ? m.k[v.i] : null),
     setK: (k) => v.control.set(indexOfK(m, k)),
     renderNow: () => v.render(),
+    // The steps the zoom shows, as step indices (the raster's and the timeline's range).
+    viewRange: () => [...v.raster.view],
+    timelineX: (k) => v.timeline.xOf(k),
     highlighted: () => (v.network.highlight ? [...v.network.highlight].sort((a, b) => a - b) : []),
     edgeState: (k, e) => STATE_NAMES[m.edgeState[indexOfK(m, k) * m.edges.length + e]],
     edgeMidpoint: (e) => v.network.edgeMidpoint(e),
