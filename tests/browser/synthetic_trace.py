@@ -43,10 +43,15 @@ def _decision(k, player, horizon):
             "window": [k, k + horizon - 1], "commit": [k, k + horizon - 1], "plan": plan}
 
 
-def write(path, steps, agents, edge_count, seed=1, down_field=False, positions=False):
+def _planar(x, dim):
+    """States of dimension dim: agent i's state and its multiples, or the list itself for d = 1."""
+    return list(x) if dim == 1 else [[round(v * (c + 1), 9) for c in range(dim)] for v in x]
+
+
+def write(path, steps, agents, edge_count, seed=1, down_field=False, positions=False, dim=1):
     """Writes the trace; returns its size in bytes. down_field: step records name the edges that are
     down (`down`) instead of those that are up (`active`), as big graphs' traces may; positions: the
-    header places the agents on a spiral."""
+    header places the agents on a spiral; dim: the states' dimension."""
     rnd = random.Random(seed)
     edges = _edges(agents, edge_count, rnd)
     x = [round(rnd.uniform(0, 10), 9) for _ in range(agents)]
@@ -55,7 +60,7 @@ def write(path, steps, agents, edge_count, seed=1, down_field=False, positions=F
     header = {"type": "header", "k": 0, "jamsim": "synthetic", "scenario": "synthetic",
               "scenario_path": "synthetic.yaml", "scenario_sha1": "0" * 40,
               "command": "tests/browser/synthetic_trace.py", "steps": steps, "agents": agents,
-              "edges": edges, "dim": 1, "x0": list(x), "mode": "edge", "link": "binary",
+              "edges": edges, "dim": dim, "x0": _planar(x, dim), "mode": "edge", "link": "binary",
               "attacker": player, "defender": dict(player, kappa=8.0, rho=8.0)}
     if positions:
         header["positions"] = [[round(i * math.cos(i / 3), 3), round(i * math.sin(i / 3), 3)]
@@ -73,10 +78,13 @@ def write(path, steps, agents, edge_count, seed=1, down_field=False, positions=F
             if k % 5 == 0:
                 put(_decision(k, "attacker", 5))
                 put(_decision(k, "defender", 5))
-            put(_step(k, edges, x, rnd, totals, down_field))
+            step = _step(k, edges, x, rnd, totals, down_field)
+            step["x"] = _planar(step["x"], dim)
+            put(step)
         put({"type": "summary", "k": steps, "steps": steps, "complete": True, "window": 10,
              "clusters": 1, "cluster_members": [list(range(agents))], "state_groups": 1,
-             "state_group_members": [list(range(agents))], "cluster_tol": 1e-6, "x_final": x,
+             "state_group_members": [list(range(agents))], "cluster_tol": 1e-6,
+             "x_final": _planar(x, dim),
              "spent_A": float(totals["A"]), "spent_D": float(totals["D"]),
              "wasted_D": float(totals["W"]),
              "decisions": {"attacker": (steps + 4) // 5, "defender": (steps + 4) // 5}})

@@ -269,6 +269,21 @@ class ViewerTest(unittest.TestCase):
         self.assertIn("greedy", details)
         self.assert_no_console_error()
 
+    def test_states_of_dimension_two_are_shown_by_their_norm_or_a_chosen_dimension(self):
+        from selenium.webdriver.support.ui import Select
+        trace = os.path.join(OUT, "synthetic-d2.trace.jsonl")
+        synthetic_trace.write(trace, steps=50, agents=6, edge_count=9, dim=2)
+        html = os.path.join(OUT, "synthetic-d2.html")
+        jamsim("view", trace, "--out", html)
+        self.open(html)
+        menu = Select(self.browser.find_element("id", "dim-select"))
+        self.assertEqual([o.text for o in menu.options], ["norm", "dimension 0", "dimension 1"])
+        series = self.browser.find_element("id", "series")
+        self.assertIn("states (norm)", series.text)
+        menu.select_by_visible_text("dimension 1")
+        self.assertIn("states (dimension 1)", series.text)
+        self.assert_no_console_error()
+
     def test_the_url_fragment_restores_a_step(self):
         trace, html = Pages.page("paper-case-1")
         steps = [r for r in read_trace(trace) if r["type"] == "step"]
