@@ -37,6 +37,9 @@ if ! cmp -s "$viewer/package-lock.json" "$viewer/node_modules/.jamsim-npm-ci"; t
   echo "setup: npm ci in viewer/ (the packages of jamsim view's page)" >&2
   if (cd "$viewer" && npm ci --no-audit --no-fund --loglevel=error >/dev/null); then
     cp "$viewer/package-lock.json" "$viewer/node_modules/.jamsim-npm-ci"
+  elif [ "${CI:-}" = "true" ]; then
+    echo "setup: npm ci failed in viewer/: under CI the viewer and its browser tests are required" >&2
+    exit 1
   else
     echo "setup: warning: npm ci failed in viewer/: jamsim builds without its viewer" \
          "(jamsim view will say so) until scripts/setup.sh runs again with the npm registry reachable" >&2

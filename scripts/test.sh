@@ -6,11 +6,12 @@ set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 "$top/scripts/setup.sh"
 
+ctest_args=()
 run_suite() {
   local dir=$1
   shift
   "$top/scripts/build.sh" "$dir" -DJAMSIM_WERROR=ON -DJAMSIM_BUILD_BENCH=OFF "$@"
-  (cd "$top/$dir" && ctest --output-on-failure --no-tests=error -j "$(nproc)" --timeout 600)
+  (cd "$top/$dir" && ctest --output-on-failure --no-tests=error -j "$(nproc)" --timeout 600 "${ctest_args[@]}")
 }
 
 echo "== tests (Release, warnings as errors)"
@@ -19,6 +20,9 @@ if [ "${CI:-}" = "true" ] || [ "${JAMSIM_SANITIZE:-0}" = "1" ]; then
   echo "== tests under AddressSanitizer + UndefinedBehaviorSanitizer"
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  # The browser tests check the page, which the sanitizers do not see; the view command's C++
+  # runs under them in test_view_command. Leaving them out keeps CI inside its time budget.
+  ctest_args=(-LE browser)
   run_suite build-asan -DJAMSIM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
 fi
 if [ "${CI:-}" = "true" ]; then

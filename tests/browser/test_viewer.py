@@ -27,6 +27,11 @@ STATE_RGB = {"up": (154, 165, 177), "normal": (240, 150, 0), "strong": (215, 38,
 
 
 def skip(why):
+    # CI installs Chromium and builds the viewer (scripts/setup.sh), so there a skip would hide a
+    # broken set-up behind a green run: it fails instead.
+    if os.environ.get("CI") == "true":
+        print(f"FAILED under CI=true, where this cannot be skipped: {why}", flush=True)
+        sys.exit(1)
     print(f"SKIPPED: {why}", flush=True)
     sys.exit(SKIP)
 
