@@ -237,9 +237,10 @@ int validate_command(const std::string& path, const std::vector<Override>& overr
       out << fmt::format(
           "  first {} decision (k={}): at most {:.4g} nodes (node_limit {}), {:.4g} bytes "
           "(memory_limit {}){}\n",
-          to_string(b.role), b.k, b.nodes, s.planner.node_limit, b.bytes, s.planner.memory_limit,
-          b.nodes > static_cast<double>(s.planner.node_limit) ||
-                  b.bytes > static_cast<double>(s.planner.memory_limit)
+          to_string(b.role), b.k, b.nodes, s.player(b.role).planner.node_limit, b.bytes,
+          s.player(b.role).planner.memory_limit,
+          b.nodes > static_cast<double>(s.player(b.role).planner.node_limit) ||
+                  b.bytes > static_cast<double>(s.player(b.role).planner.memory_limit)
               ? ": may be refused when it is made"
               : "");
     out << "  link model: " << to_string(g.link.kind()) << "\n";

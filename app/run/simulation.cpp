@@ -133,16 +133,19 @@ void check_runnable(const Scenario& s, Step steps) {
     if (!b.certain) continue;
     // The same test as the planner's before it builds the list, on the same list.
     const std::string at = std::string(to_string(b.role)) + " decision at k=" + std::to_string(b.k);
-    if (b.moves > static_cast<double>(s.planner.node_limit))
+    const PlannerOptions& planner = s.player(b.role).planner;
+    // A restricted decision never builds the whole list.
+    if (planner.method == PlannerMethod::restricted) continue;
+    if (b.moves > static_cast<double>(planner.node_limit))
       throw UnsupportedError("planner.node_limit: " + at + ": its " +
                              fmt::format("{:.4g}", b.moves) +
                              " attacker moves are more than planner.node_limit = " +
-                             std::to_string(s.planner.node_limit));
-    if (b.move_bytes > static_cast<double>(s.planner.memory_limit))
+                             std::to_string(planner.node_limit));
+    if (b.move_bytes > static_cast<double>(planner.memory_limit))
       throw UnsupportedError("planner.memory_limit: " + at + ": its " +
                              fmt::format("{:.4g}", b.moves) +
                              " attacker moves would need more than planner.memory_limit = " +
-                             std::to_string(s.planner.memory_limit) + " bytes");
+                             std::to_string(planner.memory_limit) + " bytes");
   }
 }
 
@@ -180,8 +183,8 @@ std::vector<FirstDecisionBound> first_decision_bounds(const Scenario& s, Step st
 
 bool first_decisions_may_be_refused(const Scenario& s, Step steps) {
   for (const FirstDecisionBound& b : first_decision_bounds(s, steps))
-    if (b.nodes > static_cast<double>(s.planner.node_limit) ||
-        b.bytes > static_cast<double>(s.planner.memory_limit))
+    if (b.nodes > static_cast<double>(s.player(b.role).planner.node_limit) ||
+        b.bytes > static_cast<double>(s.player(b.role).planner.memory_limit))
       return true;
   return false;
 }

@@ -38,6 +38,8 @@ struct PlayerConfig {
   // Scripted actions as edge masks (node mode: node masks with the edges they jam filled in),
   // ascending by step, at most one per step; unlisted steps do nothing.
   std::vector<std::pair<Step, Action>> script;
+  // The top-level planner with this player's own `planner` keys over it (docs/scenario.md).
+  PlannerOptions planner;
 };
 
 using PlannerConfig = PlannerOptions;

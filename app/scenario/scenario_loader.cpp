@@ -65,7 +65,9 @@ Scenario ScenarioParser::parse() {
   if (const auto u = top.get("utility")) parse_utility(*u);
   out_.attacker = parse_player(Role::attacker, top.require("attacker"));
   out_.defender = parse_player(Role::defender, top.require("defender"));
-  if (const auto p = top.get("planner")) parse_planner(*p);
+  std::optional<Val> top_planner = top.get("planner");
+  if (top_planner) parse_planner(*top_planner, out_.planner);
+  parse_player_planners(top_planner);
   if (const auto s = top.get("summary")) parse_summary(*s);
   check_no_overflow();
 
@@ -190,13 +192,13 @@ void ScenarioParser::parse_utility(const Val& v) {
 // ----- players
 PlayerConfig ScenarioParser::parse_player(Role role, const Val& v) {
   const bool attacker = role == Role::attacker;
-  const Fields pf = attacker
-                        ? r_.fields(v, {"mode", "strategy", "energy", "cost", "horizon", "period",
-                                        "offset", "schedule", "script", "endpoint", "join_timeout",
-                                        "reply_timeout", "on_error", "fallback", "token"})
-                        : r_.fields(v, {"strategy", "energy", "cost", "horizon", "period", "offset",
-                                        "schedule", "script", "endpoint", "join_timeout",
-                                        "reply_timeout", "on_error", "fallback", "token"});
+  const Fields pf =
+      attacker ? r_.fields(v, {"mode", "strategy", "energy", "cost", "horizon", "period", "offset",
+                               "schedule", "script", "endpoint", "join_timeout", "reply_timeout",
+                               "on_error", "fallback", "token", "planner"})
+               : r_.fields(v, {"strategy", "energy", "cost", "horizon", "period", "offset",
+                               "schedule", "script", "endpoint", "join_timeout", "reply_timeout",
+                               "on_error", "fallback", "token", "planner"});
   PlayerConfig config;
   PlayerSpec ps;
 
@@ -226,6 +228,15 @@ PlayerConfig ScenarioParser::parse_player(Role role, const Val& v) {
 
   parse_horizon_and_schedule(pf, traits, fallback_rh, strategy, ps);
   parse_player_script(role, pf, config, strategy, ps);
+  // Read once the top-level planner is known (parse_player_planners), which it overrides.
+  if (const auto planner = pf.get("planner")) {
+    if (!traits.needs_horizon && !fallback_rh)
+      r_.fail(planner->key_mark, planner->path,
+              "only a player that plans takes a planner (strategy rolling-horizon, or external "
+              "with fallback: rolling-horizon; this player's strategy is " +
+                  strategy + ")");
+    player_planner_[static_cast<std::size_t>(index(role))] = *planner;
+  }
   spec_.players[static_cast<std::size_t>(index(role))] = ps;
   return config;
 }
@@ -345,14 +356,47 @@ std::string ScenarioParser::parse_token(const Val& v) const {
 }
 
 // ----- planner and summary
-void ScenarioParser::parse_planner(const Val& v) {
-  const Fields pf = r_.fields(v, {"node_limit", "memory_limit", "threads"});
+void ScenarioParser::parse_planner(const Val& v, PlannerOptions& into) const {
+  const Fields pf = r_.fields(v, {"method", "moves", "node_limit", "memory_limit", "threads"});
+  if (const auto x = pf.get("method")) {
+    const std::string method = r_.word(*x, {"exact", "greedy", "restricted"});
+    into.method = method == "greedy"       ? PlannerMethod::greedy
+                  : method == "restricted" ? PlannerMethod::restricted
+                                           : PlannerMethod::exact;
+  }
+  if (const auto x = pf.get("moves")) into.moves = static_cast<std::uint64_t>(r_.at_least(*x, 1));
   if (const auto x = pf.get("node_limit"))
-    out_.planner.node_limit = static_cast<std::uint64_t>(r_.at_least(*x, 1));
+    into.node_limit = static_cast<std::uint64_t>(r_.at_least(*x, 1));
   if (const auto x = pf.get("memory_limit"))
-    out_.planner.memory_limit = static_cast<std::uint64_t>(r_.at_least(*x, 1));
-  if (const auto x = pf.get("threads"))
-    out_.planner.threads = static_cast<int>(r_.in_range(*x, 1, 64));
+    into.memory_limit = static_cast<std::uint64_t>(r_.at_least(*x, 1));
+  if (const auto x = pf.get("threads")) into.threads = static_cast<int>(r_.in_range(*x, 1, 64));
+}
+
+// Each player's planner: the top-level one, with the keys of its own `planner` map over it.
+// `moves` is the budget of method restricted: given where no player's method is restricted, it
+// would be silently ignored, so it is refused.
+void ScenarioParser::parse_player_planners(const std::optional<Val>& top) {
+  bool restricted = false;
+  for (const Role role : {Role::attacker, Role::defender}) {
+    PlayerConfig& player = role == Role::attacker ? out_.attacker : out_.defender;
+    player.planner = out_.planner;
+    const std::optional<Val>& own = player_planner_[static_cast<std::size_t>(index(role))];
+    if (own) {
+      parse_planner(*own, player.planner);
+      if (own->node.IsMap() && own->node["moves"] &&
+          player.planner.method != PlannerMethod::restricted)
+        r_.fail(r_.fields(*own, {"method", "moves", "node_limit", "memory_limit", "threads"})
+                    .require("moves"),
+                std::string("only method restricted takes moves (this player's method is ") +
+                    to_string(player.planner.method) + ")");
+    }
+    const bool plans = player.strategy->traits.needs_horizon || own;
+    restricted = restricted || (plans && player.planner.method == PlannerMethod::restricted);
+  }
+  if (top && top->node.IsMap() && top->node["moves"] && !restricted)
+    r_.fail(r_.fields(*top, {"method", "moves", "node_limit", "memory_limit", "threads"})
+                .require("moves"),
+            "only method restricted takes moves (no player that plans uses it)");
 }
 
 void ScenarioParser::parse_summary(const Val& v) {

@@ -85,7 +85,8 @@ class ScenarioParser {
                            const std::string& strategy, const PlayerSpec& ps) const;
   PeerEndpoint check_endpoint(const Val& v) const;
   std::string parse_token(const Val& v) const;
-  void parse_planner(const Val& v);
+  void parse_planner(const Val& v, PlannerOptions& into) const;
+  void parse_player_planners(const std::optional<Val>& top);
   void parse_summary(const Val& v);
 
   // scenario_network.cpp: agents, edges, weights, x0, the link model, and the overflow bounds.
@@ -130,6 +131,7 @@ class ScenarioParser {
   GameSpec spec_;
   int agents_ = 0;
   std::vector<Edge> edges_;
+  std::array<std::optional<Val>, 2> player_planner_;  // each player's own planner map, by index
 };
 
 }  // namespace jamsim::scenario_detail

@@ -10,7 +10,7 @@ namespace jamsim {
 namespace {
 
 std::unique_ptr<Strategy> make_rolling_horizon(const StrategyContext& c) {
-  return std::make_unique<RollingHorizonStrategy>(c.scenario.planner);
+  return std::make_unique<RollingHorizonStrategy>(c.scenario.player(c.role).planner);
 }
 
 std::unique_ptr<Strategy> make_scripted(const StrategyContext& c) {
@@ -25,7 +25,7 @@ std::unique_ptr<Strategy> make_external(const StrategyContext& c) {
   options.reply_timeout = peer.reply_timeout;
   options.abort_on_error = peer.on_error == ExternalPeerConfig::OnError::abort;
   options.fallback_rolling_horizon = peer.fallback == ExternalPeerConfig::Fallback::rolling_horizon;
-  options.planner = c.scenario.planner;
+  options.planner = c.scenario.player(c.role).planner;
   return std::make_unique<ExternalStrategy>(*c.channel, options, c.notice);
 }
 

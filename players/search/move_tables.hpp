@@ -37,6 +37,11 @@ struct MoveTable {
   std::vector<std::uint32_t> by_cost;  // move indices, dearest first, larger masks first
 };
 
+// The table of a move list (ascending by (mask(S), mask(N)), as build_attacker_moves() orders
+// it, or any sublist of such a list): its links and its search order.
+std::shared_ptr<const MoveTable> make_move_table(const LinkModel& link,
+                                                 std::shared_ptr<const AttackerMoveList> moves);
+
 // The move tables of one planner's recent decisions, by the key of their budget. The lists are
 // pure functions of (scenario, key), so reusing one cannot change a plan.
 class MoveTables {

@@ -15,7 +15,27 @@ inline std::uint64_t default_memory_limit() {
   return static_cast<std::uint64_t>(pages) / 4 * static_cast<std::uint64_t>(page);
 }
 
+// How a player plans (docs/planner.md): the exact search, the one-stage floor, or the exact
+// search over a restricted attacker move list of `moves` moves.
+enum class PlannerMethod : unsigned char { exact, greedy, restricted };
+
+inline const char* to_string(PlannerMethod method) {
+  switch (method) {
+    case PlannerMethod::greedy:
+      return "greedy";
+    case PlannerMethod::restricted:
+      return "restricted";
+    case PlannerMethod::exact:
+      break;
+  }
+  return "exact";
+}
+
 struct PlannerOptions {
+  PlannerMethod method = PlannerMethod::exact;
+  // method restricted: the attacker moves a decision considers (its budget). A number that covers
+  // the decision's whole move list takes the exact planner's path, so the plan is exact's.
+  std::uint64_t moves = 32;
   // A decision that creates more tree nodes than this is refused (PlannerLimitError): one per
   // move of its attacker move list, then the nodes it searches, the attacker moves it considers
   // at them and the (attack, reply) pairs it reaches, merged or not, counted again when searched

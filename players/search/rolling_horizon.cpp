@@ -10,8 +10,10 @@
 
 #include "players/game/equilibrium_path.hpp"
 #include "players/search/fast_rules.hpp"
+#include "players/search/greedy_planner.hpp"
 #include "players/search/move_tables.hpp"
 #include "players/search/parallel_rounds.hpp"
+#include "players/search/restricted_moves.hpp"
 #include "players/search/search.hpp"
 #include "players/search/windows.hpp"
 
@@ -70,9 +72,16 @@ void check_move_list(const Snapshot& snapshot, const PlannerOptions& options) {
 }  // namespace
 
 Plan RollingHorizonPlanner::plan(const Snapshot& snapshot, int steps) const {
-  check_move_list(snapshot, options_);
-  const std::shared_ptr<const MoveTable> moves =
-      moves_->get(snapshot.spec, JamGame::attacker_budget(snapshot));
+  if (options_.method == PlannerMethod::greedy) return greedy_plan(snapshot, steps);
+  std::shared_ptr<const MoveTable> moves;
+  // A restricted list is the state's own, so it is built afresh rather than kept.
+  if (options_.method == PlannerMethod::restricted)
+    if (auto list = restricted_attacker_moves(snapshot, options_.moves))
+      moves = make_move_table(snapshot.spec->link, std::move(list));
+  if (!moves) {
+    check_move_list(snapshot, options_);
+    moves = moves_->get(snapshot.spec, JamGame::attacker_budget(snapshot));
+  }
   const JamGame game(snapshot, moves->moves);
   const auto table_bytes =
       static_cast<std::uint64_t>(static_cast<double>(moves->moves->size()) * kBytesPerMove);

@@ -36,6 +36,10 @@ const std::string kTop = "name: t\nsteps: 10\n";
 const std::string kNet =
     "network: {agents: 3, edges: [[0, 1], [1, 2]], weights: 0.25, x0: [1, 2, 4]}\n";
 const std::string kIdle = "attacker: {strategy: none}\ndefender: {strategy: none}\n";
+// An attacker that plans, on one line, up to its planner map's value.
+const std::string kPlanningAttacker =
+    "attacker: {strategy: rolling-horizon, horizon: 2, energy: {kappa: 1, rho: 1}, "
+    "cost: {normal: 1, strong: 2}, planner: ";
 
 // A path over `agents` agents, for the 64-bit mask limits.
 std::string path_network(int agents) {
@@ -745,6 +749,26 @@ defender: {strategy: none}
        "must be in 1..64, got 65"},
       {"PlannerNodeLimitZero", kTop + kNet + kIdle + "planner: {node_limit: 0}\n",
        "planner.node_limit", 6, "must be >= 1, got 0"},
+      {"PlayerPlannerMethodUnknown",
+       kTop + kNet + kPlanningAttacker + "{method: fast}}\ndefender: {strategy: none}\n",
+       "attacker.planner.method", 4, "expected one of exact"},
+      {"PlayerPlannerMovesZero",
+       kTop + kNet + kPlanningAttacker + "{method: restricted, moves: 0}}\n" +
+           "defender: {strategy: none}\n",
+       "attacker.planner.moves", 4, "must be >= 1, got 0"},
+      {"PlayerPlannerMovesBesideAnotherMethod",
+       kTop + kNet + kPlanningAttacker + "{method: greedy, moves: 3}}\n" +
+           "defender: {strategy: none}\n",
+       "attacker.planner.moves", 4,
+       "only method restricted takes moves (this player's method is greedy)"},
+      {"PlayerPlannerKeyTypo",
+       kTop + kNet + kPlanningAttacker + "{mothod: greedy}}\ndefender: {strategy: none}\n",
+       "attacker.planner.mothod", 4, "unknown key (did you mean 'method'?)"},
+      {"PlannerOnAPlayerThatNeverPlans",
+       kTop + kNet + "attacker: {strategy: none}\ndefender: {strategy: none, planner: {}}\n",
+       "defender.planner", 5, "only a player that plans takes a planner"},
+      {"TopLevelMovesWithoutARestrictedPlayer", kTop + kNet + kIdle + "planner: {moves: 4}\n",
+       "planner.moves", 6, "only method restricted takes moves (no player that plans uses it)"},
       {"SummaryClusterTolZero", kTop + kNet + kIdle + "summary: {cluster_tol: 0}\n",
        "summary.cluster_tol", 6, "must be > 0, got 0"},
       {"SummaryWindowFloat", kTop + kNet + kIdle + "summary: {window: 1.5}\n", "summary.window", 6,

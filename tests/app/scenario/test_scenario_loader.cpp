@@ -104,6 +104,34 @@ TEST(ScenarioLoader, PaperCase1) {
   EXPECT_THAT(s.warnings, IsEmpty());
 }
 
+TEST(ScenarioLoader, EachPlayersPlannerOverridesTheTopLevelOne) {
+  const Scenario s = parse_scenario(R"(name: approximate
+steps: 5
+network: {agents: 3, edges: [[0, 1], [1, 2]], weights: 0.25, x0: [1, 2, 4]}
+attacker:
+  strategy: rolling-horizon
+  horizon: 3
+  energy: {kappa: 1, rho: 1}
+  cost: {normal: 1, strong: 2}
+  planner: {method: restricted, moves: 16}
+defender:
+  strategy: rolling-horizon
+  horizon: 2
+  energy: {kappa: 1, rho: 1}
+  cost: {recover: 1}
+  planner: {method: greedy, node_limit: 500}
+planner: {node_limit: 1000, threads: 2}
+)",
+                                    "test.yaml");
+  EXPECT_EQ(s.attacker.planner.method, PlannerMethod::restricted);
+  EXPECT_EQ(s.attacker.planner.moves, 16u);
+  EXPECT_EQ(s.attacker.planner.node_limit, 1000u);
+  EXPECT_EQ(s.attacker.planner.threads, 2);
+  EXPECT_EQ(s.defender.planner.method, PlannerMethod::greedy);
+  EXPECT_EQ(s.defender.planner.node_limit, 500u);
+  EXPECT_EQ(s.planner.method, PlannerMethod::exact);
+}
+
 TEST(ScenarioLoader, DefaultsWhereSilent) {
   const Scenario s = parse_scenario(R"(name: quiet
 steps: 5
@@ -135,6 +163,8 @@ defender: {strategy: none}
   }
   EXPECT_EQ(s.planner.node_limit, 20'000'000u);
   EXPECT_EQ(s.planner.threads, 1);
+  EXPECT_EQ(s.planner.method, PlannerMethod::exact);
+  EXPECT_EQ(s.attacker.planner.method, PlannerMethod::exact);
   EXPECT_EQ(s.summary.window, 0);
   EXPECT_LT(s.summary.cluster_tol, 0.0);
   EXPECT_THAT(s.warnings, IsEmpty());

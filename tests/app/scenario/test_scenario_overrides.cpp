@@ -88,6 +88,16 @@ TEST(ScenarioOverrides, SetKeysAbsentFromTheFileThatHaveDefaults) {
   EXPECT_EQ(s.game->player(Role::defender).schedule.period(), 2);
 }
 
+TEST(ScenarioOverrides, SetOnePlayersPlannerOverTheTopLevelOne) {
+  const Scenario s = load(kCase1, {"planner.threads=2", "attacker.planner.method=restricted",
+                                   "attacker.planner.moves=8"});
+  EXPECT_EQ(s.attacker.planner.method, PlannerMethod::restricted);
+  EXPECT_EQ(s.attacker.planner.moves, 8u);
+  EXPECT_EQ(s.attacker.planner.threads, 2);  // the top level's, under the player's keys
+  EXPECT_EQ(s.defender.planner.method, PlannerMethod::exact);
+  EXPECT_EQ(s.defender.planner.threads, 2);
+}
+
 TEST(ScenarioOverrides, PeriodReplacesTheFilesSchedule) {
   const Scenario s = load(kExplicit, {"attacker.period=2"});
   EXPECT_EQ(attacker(s).schedule.kind(), DecisionSchedule::Kind::periodic);

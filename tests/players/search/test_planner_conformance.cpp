@@ -59,6 +59,21 @@ struct TwoThreads {
   Plan plan(const Snapshot& s, int steps) const { return planner.plan(s, steps); }
 };
 
+// planner.method restricted with a budget that covers every move: it must be the exact planner.
+PlannerOptions restricted_full_budget() {
+  PlannerOptions o;
+  o.method = PlannerMethod::restricted;
+  o.moves = UINT64_MAX;
+  return o;
+}
+
+struct RestrictedFullBudget {
+  static constexpr const char* kName = "RestrictedFullBudget";
+  static constexpr bool kParallel = false;
+  RollingHorizonPlanner planner{restricted_full_budget()};
+  Plan plan(const Snapshot& s, int steps) const { return planner.plan(s, steps); }
+};
+
 struct Baseline {
   static constexpr const char* kName = "Baseline";
   static constexpr bool kParallel = false;
@@ -67,7 +82,7 @@ struct Baseline {
 };
 
 // Every planner the suite checks. A new planner is one more adapter in this list.
-using Planners = ::testing::Types<OneThread, TwoThreads, Baseline>;
+using Planners = ::testing::Types<OneThread, TwoThreads, RestrictedFullBudget, Baseline>;
 
 // A random decision and the baseline's plan of it: the reference every planner must equal.
 struct Case {
