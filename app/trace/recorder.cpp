@@ -175,6 +175,12 @@ void Recorder::handle(const Event& event, Kernel& kernel) {
       if (p.has_value) {
         j["value"] = p.value;
         j["nodes"] = p.nodes;
+        // Only an approximate planner says so: exact traces stay as they were.
+        const PlannerOptions& planner = scenario_.player(p.who).planner;
+        if (planner.method != PlannerMethod::exact && p.strategy == "rolling-horizon") {
+          j["method"] = to_string(planner.method);
+          if (planner.method == PlannerMethod::restricted) j["moves"] = planner.moves;
+        }
       }
       if (p.elapsed_ms >= 0.0) j["elapsed_ms"] = p.elapsed_ms;
       write(j.dump());

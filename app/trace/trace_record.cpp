@@ -51,6 +51,8 @@ constexpr Field kFields[] = {
     {"decision", "expected", Kind::array},
     {"decision", "value", Kind::number},
     {"decision", "nodes", Kind::count},
+    {"decision", "method", Kind::string},
+    {"decision", "moves", Kind::count},
     {"decision", "elapsed_ms", Kind::number},
     {"jam", "edge", Kind::integer},
     {"jam", "level", Kind::string},
