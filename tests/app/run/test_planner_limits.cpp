@@ -195,6 +195,19 @@ TEST(PlannerLimitCommands, ValidateNeverSearches) {
   }
 }
 
+TEST(PlannerLimitCommands, RestrictedPlannerIsNotRefusedForTheExactMoveListsSize) {
+  const TempDir dir;
+  // 64 edges and a window that affords three jams: the exact list alone passes the limit.
+  const std::string exact = write(dir, scenario(64, 64, false, "node_limit: 100000", 3));
+  std::ostringstream out, err;
+  EXPECT_EQ(validate_command(exact, out, err), 2);
+  EXPECT_THAT(err.str(), HasSubstr("attacker moves are more than planner.node_limit"));
+  const std::string restricted =
+      write(dir, scenario(64, 64, false, "node_limit: 100000, method: restricted, moves: 8", 3));
+  const Ran r = run_in(dir, restricted);
+  EXPECT_EQ(r.status, 0) << r.err;
+}
+
 TEST(PlannerLimitCommands, RefusalBeforeTheRunWritesNothing) {
   const TempDir dir;
   // Known before the run (the move list alone), and found at the first decision's search.
