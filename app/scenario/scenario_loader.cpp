@@ -390,7 +390,8 @@ void ScenarioParser::parse_player_planners(const std::optional<Val>& top) {
                 std::string("only method restricted takes moves (this player's method is ") +
                     to_string(player.planner.method) + ")");
     }
-    const bool plans = player.strategy->traits.needs_horizon || own;
+    const bool plans = player.strategy->traits.needs_horizon ||
+                       player.external.fallback == ExternalPeerConfig::Fallback::rolling_horizon;
     restricted = restricted || (plans && player.planner.method == PlannerMethod::restricted);
   }
   if (top && top->node.IsMap() && top->node["moves"] && !restricted)

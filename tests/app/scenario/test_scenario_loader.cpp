@@ -132,6 +132,25 @@ planner: {node_limit: 1000, threads: 2}
   EXPECT_EQ(s.planner.method, PlannerMethod::exact);
 }
 
+TEST(ScenarioLoader, TopLevelMovesServeAnExternalPlayersFallbackPlanner) {
+  const Scenario s = parse_scenario(R"(name: fallback
+steps: 5
+network: {agents: 3, edges: [[0, 1], [1, 2]], weights: 0.25, x0: [1, 2, 4]}
+attacker:
+  strategy: external
+  endpoint: "unix:/tmp/a.sock"
+  fallback: rolling-horizon
+  horizon: 2
+  energy: {kappa: 1, rho: 1}
+  cost: {normal: 1, strong: 2}
+defender: {strategy: none}
+planner: {method: restricted, moves: 4}
+)",
+                                    "test.yaml");
+  EXPECT_EQ(s.attacker.planner.method, PlannerMethod::restricted);
+  EXPECT_EQ(s.attacker.planner.moves, 4u);
+}
+
 TEST(ScenarioLoader, DefaultsWhereSilent) {
   const Scenario s = parse_scenario(R"(name: quiet
 steps: 5
