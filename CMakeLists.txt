@@ -98,7 +98,8 @@ endif()
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS jamsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS jamsim_warnings jamsim_step jamsim_kernel jamsim_agents jamsim_agents_process jamsim_players_core
+install(TARGETS jamsim_warnings jamsim_step jamsim_kernel jamsim_agents jamsim_agents_generate
+                jamsim_agents_process jamsim_players_core
                 jamsim_players_game jamsim_players_search jamsim_players_codec jamsim_players_strategies jamsim_players
         EXPORT jamsimTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY sim agents players DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/jamsim

@@ -1,5 +1,7 @@
 // Compiled with -ffp-contract=off (app/CMakeLists.txt): a fused multiply-add would round once
-// where the documented formula rounds twice, and change draws on machines that have one.
+// where the documented formula rounds twice, and change draws on machines that have one. The
+// uniform draw is the model layer's (agents/random.cpp, compiled the same way), shared with the
+// generated networks.
 #include "app/study/draws.hpp"
 
 #include <cmath>
@@ -9,12 +11,7 @@
 namespace jamsim::study {
 
 double draw_uniform(SplitMix64& g, double lo, double hi) {
-  const double width = hi - lo;
-  for (;;) {
-    const double unit = static_cast<double>(g.next() >> 11) * 0x1p-53;  // exact, in [0, 1)
-    const double x = lo + width * unit;
-    if (x < hi) return x;
-  }
+  return uniform_in(g, lo, hi);
 }
 
 std::int64_t draw_integer(SplitMix64& g, std::int64_t lo, std::int64_t hi) {

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "agents/random.hpp"
 #include "app/study/run_point.hpp"
 
 namespace jamsim::study {
@@ -26,20 +27,7 @@ std::uint64_t run_seed(std::uint64_t study_seed, const std::vector<KeyValue>& po
 // so adding a random key changes no other key's draws.
 std::uint64_t stream_seed(std::uint64_t run_seed, std::string_view key);
 
-// SplitMix64 (Steele, Lea and Flood, OOPSLA 2014; the reference code is Vigna's splitmix64.c):
-// 64-bit state, each call adds the golden gamma and mixes.
-class SplitMix64 {
- public:
-  explicit SplitMix64(std::uint64_t state) : state_(state) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
-
- private:
-  std::uint64_t state_;
-};
+// SplitMix64 lives in the model layer (agents/random.hpp), where generated networks draw from it.
+using jamsim::SplitMix64;
 
 }  // namespace jamsim::study
