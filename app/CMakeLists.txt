@@ -11,11 +11,11 @@ target_link_libraries(jamsim_errors INTERFACE jamsim_players_core)
 jamsim_library(jamsim_text app/text)
 
 jamsim_library(jamsim_scenario app/scenario scenario/yaml_reader.cpp scenario/scenario_loader.cpp
-               scenario/scenario_network.cpp scenario/scenario_script.cpp
+               scenario/scenario_network.cpp scenario/scenario_generate.cpp scenario/scenario_script.cpp
                scenario/scenario_overrides.cpp
                scenario/endpoint.cpp scenario/peer_token.cpp scenario/strategies.cpp
                scenario/link_models.cpp)
-target_link_libraries(jamsim_scenario PUBLIC jamsim_players jamsim_errors jamsim_text
+target_link_libraries(jamsim_scenario PUBLIC jamsim_players jamsim_agents_generate jamsim_errors jamsim_text
                       PRIVATE yaml-cpp)
 
 jamsim_library(jamsim_cosim app/cosim cosim/hello.cpp cosim/listener.cpp cosim/peer_link.cpp

@@ -9,9 +9,12 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
+#include "agents/connectivity.hpp"
+#include "agents/generate/network_weights.hpp"
 #include "app/errors/exit_status.hpp"
 #include "app/errors/input_error.hpp"
 #include "app/run/simulation.hpp"
@@ -216,6 +219,31 @@ int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err) {
   return kExitOk;
 }
 
+namespace {
+
+// A generated network's facts (docs/scenario.md, "Generated networks"): edge connectivity is a
+// max-flow per agent, so it is given only while n * m stays below kCheapConnectivity.
+void print_generated(const Scenario& s, std::ostream& out) {
+  constexpr double kCheapConnectivity = 1e7;
+  const Graph& graph = s.game->graph;
+  const GeneratedNetworkInfo& info = *s.generated;
+  const std::vector<int> d = degrees(graph.agents(), graph.edges());
+  const auto [lo, hi] = std::minmax_element(d.begin(), d.end());
+  out << fmt::format("  generated: {}, n = {}, m = {}, degrees {}..{}", info.kind, graph.agents(),
+                     graph.edge_count(), *lo, *hi);
+  if (static_cast<double>(graph.agents()) * graph.edge_count() <= kCheapConnectivity)
+    out << fmt::format(", edge connectivity {}", edge_connectivity(graph));
+  out << "\n";
+  if (info.connect.empty()) return;  // a kind that draws nothing
+  out << fmt::format("  seed {} after {} {} (connect {}", info.seed, info.tries,
+                     info.tries == 1 ? "try" : "tries", info.connect);
+  if (graph.agents() < info.drawn_agents)
+    out << fmt::format(": kept {} of {} agents", graph.agents(), info.drawn_agents);
+  out << ")\n";
+}
+
+}  // namespace
+
 int validate_command(const std::string& path, std::ostream& out, std::ostream& err) {
   return validate_command(path, {}, out, err);
 }
@@ -229,6 +257,7 @@ int validate_command(const std::string& path, const std::vector<Override>& overr
     out << fmt::format("{}: ok: {} agents, {} edges, d = {}, {} steps, {} mode\n", path,
                        g.graph.agents(), g.graph.edge_count(), s.x0.cols(), s.steps,
                        g.mode == AttackMode::node ? "node" : "edge");
+    if (s.generated) print_generated(s, out);
     for (const Role r : {Role::attacker, Role::defender})
       out << fmt::format("  {}: {}, horizon {}\n", to_string(r), to_string(s.player(r).strategy),
                          g.player(r).horizon);

@@ -6,11 +6,47 @@
 #include <stdexcept>
 #include <utility>
 
+#include "agents/generate/geometry_gains.hpp"
+
 namespace jamsim {
 namespace {
 
 LinkModel parse_binary(const LinkModelInput& in) {
   return LinkModel::binary(in.edges);
+}
+
+// path_loss and jammer: the gains from the agents' positions (agents/generate/geometry_gains.hpp),
+// instead of explicit gains and jam_gains.
+void read_geometry(const LinkModelInput& in, SinrParams& p) {
+  const yaml::Reader& r = in.reader;
+  const auto loss = in.fields.get("path_loss");
+  const auto jammer = in.fields.get("jammer");
+  if (!loss && !jammer) return;
+  for (const char* key : {"gains", "jam_gains"})
+    if (const auto x = in.fields.get(key))
+      r.fail(x->key_mark, x->path,
+             "path_loss takes the gains from the agents' positions: give either path_loss and "
+             "jammer, or gains and jam_gains");
+  if (!loss) r.missing(in.section, "path_loss", "the jammer's gains come from its distance");
+  if (!jammer) r.missing(in.section, "jammer", "path_loss takes the jammer's gains from it");
+  if (in.positions == nullptr)
+    r.fail(loss->key_mark, loss->path,
+           "path_loss takes the gains from the agents' positions, and this network has none "
+           "(network.generate with kind geometric gives them)");
+  const double alpha = r.positive(*loss);
+  const std::vector<yaml::Val> items = r.items(*jammer);
+  if (static_cast<Eigen::Index>(items.size()) != in.positions->cols())
+    r.fail(*jammer, "expected the jammer's position as " + std::to_string(in.positions->cols()) +
+                        " numbers (the agents' dimension), got " + std::to_string(items.size()));
+  std::vector<double> where;
+  for (const yaml::Val& item : items) where.push_back(r.number(item));
+  try {
+    GeometryGains g = geometry_gains(*in.positions, in.edge_list, alpha, where);
+    p.gains = std::move(g.gains);
+    p.jam_gains = std::move(g.jam_gains);
+  } catch (const std::invalid_argument& e) {
+    r.fail(*loss, e.what());
+  }
 }
 
 LinkModel parse_sinr(const LinkModelInput& in) {
@@ -34,6 +70,7 @@ LinkModel parse_sinr(const LinkModelInput& in) {
                      std::to_string(in.edges) + " edges");
     for (const yaml::Val& item : items) into.push_back(r.positive(item));
   };
+  read_geometry(in, p);  // first: it refuses gains and jam_gains beside path_loss
   per_edge("gains", p.gains);
   per_edge("jam_gains", p.jam_gains);
   LinkModel link = LinkModel::binary(0);
@@ -57,7 +94,7 @@ LinkModels built_in() {
   models.add({"binary", {}, parse_binary});
   models.add({"sinr",
               {"noise", "tx_power", "boost_power", "jam_normal", "jam_strong", "threshold", "gains",
-               "jam_gains"},
+               "jam_gains", "path_loss", "jammer"},
               parse_sinr});
   return models;
 }

@@ -11,6 +11,8 @@
 #include <string_view>
 #include <vector>
 
+#include "agents/consensus.hpp"
+#include "agents/graph.hpp"
 #include "agents/link_model.hpp"
 #include "app/scenario/yaml_reader.hpp"
 
@@ -24,6 +26,8 @@ struct LinkModelInput {
   const yaml::Fields& fields;
   int edges;
   std::function<std::string(int edge)> edge_label;  // "edge 0 (a-b)", for messages
+  const std::vector<Edge>& edge_list;
+  const State* positions;  // the agents' positions (a generated geometric network), or null
 };
 
 struct LinkModelEntry {

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -47,6 +48,17 @@ struct SummaryConfig {
   double cluster_tol = -1;  // < 0: 1e-6 * (1 + largest pairwise distance in X[0])
 };
 
+// How network.generate made the graph (docs/scenario.md, "Generated networks"); written to the
+// trace header so a trace is checkable without the generator.
+struct GeneratedNetworkInfo {
+  std::string kind;        // as written: geometric, erdos-renyi, grid, ...
+  std::string connect;     // resample, largest or error; empty for a kind that draws nothing
+  std::uint64_t seed = 0;  // of the graph kept
+  int tries = 1;           // graphs drawn
+  int drawn_agents = 0;    // before connect: largest kept only a component
+  State positions;         // geometric: n x dim; else 0 x 0
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -55,6 +67,7 @@ struct Scenario {
   Step steps = 0;
   std::vector<std::string> agent_names;  // empty when agents were given as a count
   State x0;
+  std::optional<GeneratedNetworkInfo> generated;  // network.generate only
   // Graph, link model, utility, mode, costs, energies, schedules and horizons.
   std::shared_ptr<const GameSpec> game;
   enum class Dynamics { consensus, external };

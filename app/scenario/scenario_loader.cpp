@@ -98,17 +98,31 @@ Val ScenarioParser::load_root() {
 
 void ScenarioParser::parse_network(const Val& v) {
   const Fields net =
-      r_.fields(v, {"agents", "edges", "weights", "x0", "link", "dynamics", "endpoint",
+      r_.fields(v, {"agents", "edges", "generate", "weights", "x0", "link", "dynamics", "endpoint",
                     "join_timeout", "reply_timeout", "on_error", "fallback", "token"});
-  parse_agents(net.require("agents"));
-  const Val edges_val = net.require("edges");
-  parse_edges(edges_val);
+  const auto generate = net.get("generate");
+  if (generate) {
+    for (const char* key : {"agents", "edges"})
+      if (const auto x = net.get(key))
+        r_.fail(x->key_mark, x->path,
+                "network.generate makes the agents and edges: give either generate or agents "
+                "and edges");
+    parse_generate(*generate);
+  } else {
+    parse_agents(net.require("agents"));
+    parse_edges(net.require("edges"));
+  }
+  const Val edges_val = generate ? *generate : net.require("edges");
   const Val weights_val = net.require("weights");
   std::vector<double> weights = parse_weights(weights_val);
   // x0 before the graph is built: its length bounds n by the file's size, so a huge agent
-  // count fails here instead of allocating.
-  parse_x0(net.require("x0"));
-  overflow_.x0 = net.require("x0");
+  // count fails here instead of allocating (a generated n is bounded by the generator).
+  const Val x0_val = net.require("x0");
+  if (x0_val.node.IsMap())
+    parse_x0_uniform(x0_val);
+  else
+    parse_x0(x0_val);
+  overflow_.x0 = x0_val;
 
   try {
     spec_.graph = Graph(n(), edges_, std::move(weights));

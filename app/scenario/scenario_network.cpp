@@ -126,6 +126,9 @@ void ScenarioParser::parse_edges(const Val& v) {
 }
 
 std::vector<double> ScenarioParser::parse_weights(const Val& v) const {
+  double ignored = 0.0;
+  if (v.node.IsScalar() && parse_double(r_.scalar(v), ignored) == NumParse::not_number)
+    return rule_weights(v);
   if (v.node.IsScalar()) return std::vector<double>(static_cast<std::size_t>(m()), r_.positive(v));
   if (!v.node.IsSequence())
     r_.fail(v, "expected a number or a list of one number per edge, got " + describe(v.node),
@@ -214,7 +217,10 @@ void ScenarioParser::parse_link(const Val& v) {
       r_.fail(lf.entries()[i].key_mark, lf.entries()[i].path,
               "only the " + link_models().takers(lf.names()[i]) +
                   " link model takes this key (this one is " + model + ")");
-  spec_.link = entry.parse(LinkModelInput{r_, v, lf, m(), [this](int e) { return edge_label(e); }});
+  const State* positions =
+      out_.generated && out_.generated->positions.rows() > 0 ? &out_.generated->positions : nullptr;
+  spec_.link = entry.parse(
+      LinkModelInput{r_, v, lf, m(), [this](int e) { return edge_label(e); }, edges_, positions});
 }
 
 // ----- bounds that keep every computed number finite (docs/scenario.md, "Number range")

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "agents/generate/generate_network.hpp"
 #include "app/scenario/endpoint.hpp"
 #include "app/scenario/override.hpp"
 #include "app/scenario/scenario.hpp"
@@ -102,6 +103,13 @@ class ScenarioParser {
   void check_connected(const Val& edges_val) const;
   void parse_link(const Val& v);
   void check_no_overflow() const;
+
+  // scenario_generate.cpp: network.generate, weights by a rule, x0 drawn uniformly.
+  void parse_generate(const Val& v);
+  void read_generate_sizes(const Fields& gf, GenerateSpec& spec) const;
+  std::vector<double> rule_weights(const Val& v) const;
+  void parse_x0_uniform(const Val& v);
+  static constexpr int kMaxDrawnDim = 16;  // x0: {uniform}: at most n * 16 numbers
   long double check_state_span() const;
 
   // scenario_script.cpp: decision schedules and scripts.

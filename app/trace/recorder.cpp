@@ -30,6 +30,21 @@ std::string csv_list(Mask m) {
   return out;
 }
 
+// What the generator made, so the trace is checkable without it (docs/trace.md, "Header").
+void write_generated(Json& j, const Scenario& scenario) {
+  const GeneratedNetworkInfo& info = *scenario.generated;
+  j["weights"] = scenario.game->graph.weights();
+  if (info.positions.rows() > 0) j["positions"] = state_json(info.positions);
+  Json g = {{"kind", info.kind}};
+  if (!info.connect.empty()) {  // a random kind
+    g["connect"] = info.connect;
+    g["seed"] = info.seed;
+    g["tries"] = info.tries;
+    g["drawn_agents"] = info.drawn_agents;
+  }
+  j["generated"] = g;
+}
+
 }  // namespace
 
 std::string sha1_hex(const std::string& text) {
@@ -103,6 +118,8 @@ void Recorder::write_header() {
   for (const Edge& e : g.graph.edges()) j["edges"].push_back({e.u, e.v});
   j["dim"] = scenario_.x0.cols();
   j["x0"] = state_json(scenario_.x0);  // X[0]: step records carry X[k+1] only
+  // Only for a generated network, so that every other trace is what it always was.
+  if (scenario_.generated) write_generated(j, scenario_);
   j["mode"] = to_string(g.mode);
   j["link"] = to_string(g.link.kind());
   for (const Role r : {Role::attacker, Role::defender}) {
