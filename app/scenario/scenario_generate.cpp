@@ -110,8 +110,17 @@ void ScenarioParser::read_generate_sizes(const Fields& gf, GenerateSpec& spec) c
   }
 }
 
+// A listed network's agent count is bounded by its x0 list, read after the weights; computed
+// weights and drawn states have no list, so they take the generator's bound instead.
+void ScenarioParser::check_drawn_size(const Val& v, const std::string& what) const {
+  if (n() > kMaxGeneratedAgents)
+    r_.fail(v, what + " takes at most " + std::to_string(kMaxGeneratedAgents) +
+                   " agents; this network has " + std::to_string(n()));
+}
+
 // A rule's weights, from the graph's degrees: metropolis or max-degree.
 std::vector<double> ScenarioParser::rule_weights(const Val& v) const {
+  check_drawn_size(v, "weights by rule");
   if (r_.word(v, {"metropolis", "max-degree"}) == "metropolis")
     return metropolis_weights(n(), edges_);
   return max_degree_weights(n(), edges_);
@@ -133,6 +142,7 @@ void ScenarioParser::parse_x0_uniform(const Val& v) {
       r_.at_least(xf.require("seed", "the states are drawn from it"), 0));
   int dim = 1;
   if (const auto d = xf.get("dim")) dim = static_cast<int>(r_.in_range(*d, 1, kMaxDrawnDim));
+  check_drawn_size(v, "a drawn x0");
   out_.x0 = uniform_states(n(), dim, lo, hi, seed);
 }
 

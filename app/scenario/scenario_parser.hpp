@@ -109,6 +109,7 @@ class ScenarioParser {
   void read_generate_sizes(const Fields& gf, GenerateSpec& spec) const;
   std::vector<double> rule_weights(const Val& v) const;
   void parse_x0_uniform(const Val& v);
+  void check_drawn_size(const Val& v, const std::string& what) const;
   static constexpr int kMaxDrawnDim = 16;  // x0: {uniform}: at most n * 16 numbers
   long double check_state_span() const;
 

@@ -161,6 +161,10 @@ TEST(ScenarioGenerate, BadKeysAndValuesNameTheFileLineAndKey) {
        "network.link.gains", 7, "give either path_loss and jammer, or gains"},
       {kGeometric + "  link: {model: binary, path_loss: 2}\n", "network.link.path_loss", 7,
        "only the sinr link model takes this key"},
+      {"  agents: 2000000000\n  edges: []\n  weights: metropolis\n  x0: [1]\n", "network.weights",
+       6, "weights by rule takes at most 100000 agents"},
+      {"  agents: 2000000000\n  edges: []\n  weights: 0.1\n  x0: {uniform: [0, 1], seed: 1}\n",
+       "network.x0", 7, "a drawn x0 takes at most 100000 agents"},
   };
   for (const Refused& c : cases) {
     const InputError e = refusal(with_network(c.network));
