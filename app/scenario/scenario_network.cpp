@@ -126,8 +126,10 @@ void ScenarioParser::parse_edges(const Val& v) {
 }
 
 std::vector<double> ScenarioParser::parse_weights(const Val& v) const {
+  // A rule's name, or a near miss of one (suggested); any other word is a number mistyped.
   double ignored = 0.0;
-  if (v.node.IsScalar() && parse_double(r_.scalar(v), ignored) == NumParse::not_number)
+  if (v.node.IsScalar() && parse_double(r_.scalar(v), ignored) == NumParse::not_number &&
+      closest(r_.scalar(v), {"metropolis", "max-degree"}))
     return rule_weights(v);
   if (v.node.IsScalar()) return std::vector<double>(static_cast<std::size_t>(m()), r_.positive(v));
   if (!v.node.IsSequence())
