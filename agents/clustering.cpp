@@ -7,9 +7,9 @@
 namespace jamsim {
 
 std::vector<std::vector<int>> union_clusters(const Graph& graph,
-                                             const std::vector<Mask>& active_sets) {
-  Mask all = 0;
-  for (const Mask m : active_sets) all |= m;
+                                             const std::vector<EdgeSet>& active_sets) {
+  EdgeSet all(graph.edge_count());
+  for (const EdgeSet& m : active_sets) all |= m;
   return graph.components(all);
 }
 

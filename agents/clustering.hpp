@@ -12,7 +12,7 @@ namespace jamsim {
 
 // Components of (V, union of `active_sets`), each a sorted member list, ordered by first member.
 std::vector<std::vector<int>> union_clusters(const Graph& graph,
-                                             const std::vector<Mask>& active_sets);
+                                             const std::vector<EdgeSet>& active_sets);
 
 // Agents joined when their states lie within `tol` (Euclidean), transitively.
 std::vector<std::vector<int>> state_groups(const State& x, double tol);

@@ -160,7 +160,8 @@ std::optional<std::vector<int>> edge_theta(const Graph& graph, int max_agents) {
     connected[s] = induced_components(adj, static_cast<Mask>(s)) == 1;
   }
 
-  constexpr std::uint8_t kNone = std::numeric_limits<std::uint8_t>::max();  // m <= 64 < 255
+  constexpr std::uint8_t kNone =
+      std::numeric_limits<std::uint8_t>::max();  // n <= 16: m <= 120 < 255
   const auto width = static_cast<std::size_t>(n + 1);
   // best[s * width + p]: fewest edges between parts over partitions of s into p connected parts.
   std::vector<std::uint8_t> best(subsets * width, kNone);

@@ -2,10 +2,13 @@
 
 namespace jamsim {
 
-void consensus_step(const Graph& graph, Mask active, const State& current, State& next) {
+namespace {
+
+template <class EachEdge>
+void step_over(const Graph& graph, EachEdge&& each_edge, const State& current, State& next) {
   next = current;
   const Eigen::Index d = current.cols();
-  for_each_bit(active, [&](int e) {
+  each_edge([&](int e) {
     const Edge& ed = graph.edge(e);
     const double a = graph.weight(e);
     for (Eigen::Index c = 0; c < d; ++c) {
@@ -14,6 +17,18 @@ void consensus_step(const Graph& graph, Mask active, const State& current, State
       next(ed.v, c) -= a * diff;
     }
   });
+}
+
+}  // namespace
+
+void consensus_step(const Graph& graph, Mask active, const State& current, State& next) {
+  step_over(
+      graph, [&](auto&& f) { for_each_bit(active, f); }, current, next);
+}
+
+void consensus_step(const Graph& graph, const EdgeSet& active, const State& current, State& next) {
+  step_over(
+      graph, [&](auto&& f) { active.for_each(f); }, current, next);
 }
 
 double disagreement(const State& x) {

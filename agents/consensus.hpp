@@ -13,6 +13,8 @@ using State = Eigen::MatrixXd;
 
 // Writes X[k+1] into `next` (resized as needed). Only `current` is read, so every edge sees the
 // states of step k, as the synchronous update requires.
+void consensus_step(const Graph& graph, const EdgeSet& active, const State& current, State& next);
+// The exact planner's form (at most 64 edges).
 void consensus_step(const Graph& graph, Mask active, const State& current, State& next);
 
 // sum over i<j of the squared Euclidean distance between rows i and j.

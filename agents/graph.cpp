@@ -11,13 +11,10 @@ namespace jamsim {
 Graph::Graph(int agents, std::vector<Edge> edges, std::vector<double> weights)
     : n_(agents), edges_(std::move(edges)), weights_(std::move(weights)) {
   if (n_ < 1) throw std::invalid_argument("a graph needs at least one agent");
-  if (edges_.size() > static_cast<std::size_t>(kMaxMaskBits))
-    throw std::invalid_argument(
-        "jamsim keeps edge sets in 64-bit masks: at most 64 edges (this graph has " +
-        std::to_string(edges_.size()) + ")");
   if (weights_.size() != edges_.size())
     throw std::invalid_argument("one weight per edge is required");
-  incident_.assign(static_cast<std::size_t>(n_), 0);
+  incident_.assign(static_cast<std::size_t>(n_), EdgeSet(edge_count()));
+  incident_mask_.assign(static_cast<std::size_t>(n_), 0);
   std::set<std::pair<int, int>> seen;
   for (std::size_t e = 0; e < edges_.size(); ++e) {
     const Edge& ed = edges_[e];
@@ -29,12 +26,25 @@ Graph::Graph(int agents, std::vector<Edge> edges, std::vector<double> weights)
       throw std::invalid_argument("edge " + std::to_string(e) + " duplicates an earlier edge");
     if (!(weights_[e] > 0.0))
       throw std::invalid_argument("edge " + std::to_string(e) + " has a non-positive weight");
-    incident_[static_cast<std::size_t>(ed.u)] |= bit(static_cast<int>(e));
-    incident_[static_cast<std::size_t>(ed.v)] |= bit(static_cast<int>(e));
+    incident_[static_cast<std::size_t>(ed.u)].set(static_cast<int>(e));
+    incident_[static_cast<std::size_t>(ed.v)].set(static_cast<int>(e));
+    if (e < static_cast<std::size_t>(kMaxMaskBits)) {
+      incident_mask_[static_cast<std::size_t>(ed.u)] |= bit(static_cast<int>(e));
+      incident_mask_[static_cast<std::size_t>(ed.v)] |= bit(static_cast<int>(e));
+    }
   }
 }
 
+std::vector<int> Graph::component_labels(const EdgeSet& active) const {
+  return labels([&](auto&& f) { active.for_each(f); });
+}
+
 std::vector<int> Graph::component_labels(Mask active) const {
+  return labels([&](auto&& f) { for_each_bit(active, f); });
+}
+
+template <class EachEdge>
+std::vector<int> Graph::labels(EachEdge&& each_edge) const {
   // Union-find with the smaller root kept, so every label is its component's smallest agent.
   std::vector<int> parent(static_cast<std::size_t>(n_));
   std::iota(parent.begin(), parent.end(), 0);
@@ -46,7 +56,7 @@ std::vector<int> Graph::component_labels(Mask active) const {
     }
     return x;
   };
-  for_each_bit(active, [&](int e) {
+  each_edge([&](int e) {
     const int a = find(edges_[static_cast<std::size_t>(e)].u);
     const int b = find(edges_[static_cast<std::size_t>(e)].v);
     if (a < b) parent[static_cast<std::size_t>(b)] = a;
@@ -57,8 +67,7 @@ std::vector<int> Graph::component_labels(Mask active) const {
   return label;
 }
 
-std::vector<std::vector<int>> Graph::components(Mask active) const {
-  const std::vector<int> label = component_labels(active);
+std::vector<std::vector<int>> Graph::components_of(const std::vector<int>& label) const {
   std::vector<std::vector<int>> out;
   std::vector<int> slot(static_cast<std::size_t>(n_), -1);
   for (int i = 0; i < n_; ++i) {
@@ -72,15 +81,13 @@ std::vector<std::vector<int>> Graph::components(Mask active) const {
   return out;
 }
 
-int Graph::component_count(Mask active) const {
-  const std::vector<int> label = component_labels(active);
+int Graph::count_of(const std::vector<int>& label) const {
   int count = 0;
   for (int i = 0; i < n_; ++i) count += label[static_cast<std::size_t>(i)] == i ? 1 : 0;
   return count;
 }
 
-double Graph::group_index(Mask active) const {
-  const std::vector<int> label = component_labels(active);
+double Graph::group_index_of(const std::vector<int>& label) const {
   std::vector<long long> size(static_cast<std::size_t>(n_), 0);
   for (int i = 0; i < n_; ++i) ++size[static_cast<std::size_t>(label[static_cast<std::size_t>(i)])];
   long long sum = 0;

@@ -1,12 +1,13 @@
 // The radio graph: n agents, m undirected edges kept in scenario order, one weight per edge.
-// Connectivity questions are asked of a subset of the edges (a Mask), because the active graph
-// G^D_k = (V, E_k) changes every step while the vertex set does not.
+// Connectivity questions are asked of a subset of the edges (an EdgeSet; a Mask in the exact
+// planner, whose graphs have at most 64 edges), because the active graph G^D_k = (V, E_k) changes
+// every step while the vertex set does not.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "agents/mask.hpp"
+#include "agents/edge_set.hpp"
 
 namespace jamsim {
 
@@ -23,7 +24,7 @@ class Graph {
  public:
   Graph() = default;
   // Throws std::invalid_argument on a self-loop, a duplicate edge, a node out of range, a
-  // non-positive weight or more edges than a Mask holds. Connectivity is the loader's to check.
+  // non-positive weight. Connectivity is the loader's to check.
   Graph(int agents, std::vector<Edge> edges, std::vector<double> weights);
 
   int agents() const { return n_; }
@@ -32,17 +33,33 @@ class Graph {
   const std::vector<Edge>& edges() const { return edges_; }
   double weight(int e) const { return weights_[static_cast<std::size_t>(e)]; }
   const std::vector<double>& weights() const { return weights_; }
-  Mask all_edges() const { return low_bits(edge_count()); }
+  EdgeSet all_edges() const { return EdgeSet::all(edge_count()); }
+  // The planner's form (precondition: at most 64 edges).
+  Mask all_edges_mask() const { return low_bits(edge_count()); }
   // Edges adjacent to a node (the set a node attack jams).
-  Mask incident(int node) const { return incident_[static_cast<std::size_t>(node)]; }
+  const EdgeSet& incident(int node) const { return incident_[static_cast<std::size_t>(node)]; }
+  // The planner's form (precondition: at most 64 edges).
+  Mask incident_mask(int node) const { return incident_mask_[static_cast<std::size_t>(node)]; }
 
-  // Label of each agent's component in (V, active): the smallest agent index in it.
+  // Label of each agent's component in (V, active): the smallest agent index in it. Every
+  // question below has a Mask form for the exact planner's graphs (at most 64 edges).
+  std::vector<int> component_labels(const EdgeSet& active) const;
   std::vector<int> component_labels(Mask active) const;
   // Components as sorted member lists, ordered by their smallest member.
-  std::vector<std::vector<int>> components(Mask active) const;
-  int component_count(Mask active) const;
+  std::vector<std::vector<int>> components(const EdgeSet& active) const {
+    return components_of(component_labels(active));
+  }
+  std::vector<std::vector<int>> components(Mask active) const {
+    return components_of(component_labels(active));
+  }
+  int component_count(const EdgeSet& active) const { return count_of(component_labels(active)); }
+  int component_count(Mask active) const { return count_of(component_labels(active)); }
   // The agent-group index c(G') = sum_p |V_p|^2 - n^2 (MODEL.md section 1); 0 when connected.
-  double group_index(Mask active) const;
+  double group_index(const EdgeSet& active) const {
+    return group_index_of(component_labels(active));
+  }
+  double group_index(Mask active) const { return group_index_of(component_labels(active)); }
+  bool connected(const EdgeSet& active) const { return component_count(active) == 1; }
   bool connected(Mask active) const { return component_count(active) == 1; }
   // Sum of weights at each agent (must stay below 1 for the update to be a convex combination).
   std::vector<double> weight_sums() const;
@@ -51,7 +68,14 @@ class Graph {
   int n_ = 0;
   std::vector<Edge> edges_;
   std::vector<double> weights_;
-  std::vector<Mask> incident_;
+  template <class EachEdge>
+  std::vector<int> labels(EachEdge&& each_edge) const;
+  std::vector<std::vector<int>> components_of(const std::vector<int>& label) const;
+  int count_of(const std::vector<int>& label) const;
+  double group_index_of(const std::vector<int>& label) const;
+
+  std::vector<EdgeSet> incident_;
+  std::vector<Mask> incident_mask_;  // bits past 64 dropped: the planner refuses such graphs
 };
 
 }  // namespace jamsim

@@ -31,8 +31,6 @@ LinkModel LinkModel::binary(int edges) {
 }
 
 LinkModel LinkModel::tabulated(Kind kind, int edges, const UpRule& up) {
-  if (edges > kMaxMaskBits)
-    throw std::invalid_argument("a tabulated link model holds at most 64 edges");
   LinkModel model(kind, Physics::table, edges, SinrParams{});
   model.tabulate(up);
   return model;
@@ -85,16 +83,22 @@ bool LinkModel::is_up(int edge, JamLevel level, bool boosted) const {
     return level == JamLevel::none || (level == JamLevel::normal && boosted);
   }
   if (physics_ == Physics::table)
-    return (up_[static_cast<std::size_t>(level)][boosted ? 1 : 0] >> edge) & 1U;
+    return (table_[static_cast<std::size_t>(edge)] >>
+            (2 * static_cast<int>(level) + (boosted ? 1 : 0))) &
+           1U;
   return sinr_of(edge, level, boosted) >= params_.threshold;
 }
 
 void LinkModel::tabulate(const UpRule& up_at) {
+  table_.assign(static_cast<std::size_t>(edges_), 0);
   for (int level = 0; level < 3; ++level) {
     for (int b = 0; b < 2; ++b) {
       Mask up = 0;
       for (int e = 0; e < edges_; ++e)
-        if (up_at(e, static_cast<JamLevel>(level), b == 1)) up |= bit(e);
+        if (up_at(e, static_cast<JamLevel>(level), b == 1)) {
+          table_[static_cast<std::size_t>(e)] |= static_cast<std::uint8_t>(1U << (2 * level + b));
+          if (e < kMaxMaskBits) up |= bit(e);
+        }
       up_[static_cast<std::size_t>(level)][static_cast<std::size_t>(b)] = up;
     }
     recoverable_[static_cast<std::size_t>(level)] = ~up_[static_cast<std::size_t>(level)][0] &
@@ -103,13 +107,37 @@ void LinkModel::tabulate(const UpRule& up_at) {
   }
 }
 
+EdgeSet LinkModel::active(const EdgeSet& normal, const EdgeSet& strong,
+                          const EdgeSet& boosted) const {
+  EdgeSet out(edges_);
+  for (int e = 0; e < edges_; ++e)
+    if (is_up(e, level_of(normal, strong, e), boosted.test(e))) out.set(e);
+  return out;
+}
+
+EdgeSet LinkModel::recoverable_edges(const EdgeSet& normal, const EdgeSet& strong) const {
+  EdgeSet out(edges_);
+  for (int e = 0; e < edges_; ++e)
+    if (recoverable(e, level_of(normal, strong, e))) out.set(e);
+  return out;
+}
+
+EdgeSet LinkModel::down_when_quiet() const {
+  EdgeSet out(edges_);
+  for (int e = 0; e < edges_; ++e)
+    if (!is_up(e, JamLevel::none, false)) out.set(e);
+  return out;
+}
+
 std::vector<std::string> LinkModel::describe() const {
   std::vector<std::string> lines;
-  const Mask all = low_bits(edges_);
   for (int level = 0; level < 3; ++level) {
-    const auto l = static_cast<std::size_t>(level);
-    const int down = popcount(all & ~up_[l][0]);
-    const int restored = popcount(recoverable_[l]);
+    int down = 0;
+    int restored = 0;
+    for (int e = 0; e < edges_; ++e) {
+      down += is_up(e, static_cast<JamLevel>(level), false) ? 0 : 1;
+      restored += recoverable(e, static_cast<JamLevel>(level)) ? 1 : 0;
+    }
     std::string line = std::string(to_string(static_cast<JamLevel>(level))) + ": ";
     if (down == 0) {
       line += "no edge goes down";

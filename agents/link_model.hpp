@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "agents/mask.hpp"
+#include "agents/edge_set.hpp"
 
 namespace jamsim {
 
@@ -54,8 +54,8 @@ class LinkModel {
   static LinkModel binary(int edges);
   // Throws std::invalid_argument when the parameters are not positive and finite.
   static LinkModel sinr(const SinrParams& params, int edges);
-  // Any other model, tabulated once from its rule (at most 64 edges, as every mask holds);
-  // its powers are the binary model's nominal units. Throws std::invalid_argument past 64 edges.
+  // Any other model, tabulated once from its rule; its powers are the binary model's nominal
+  // units.
   static LinkModel tabulated(Kind kind, int edges, const UpRule& up);
 
   Kind kind() const { return kind_; }
@@ -66,8 +66,14 @@ class LinkModel {
     return !is_up(edge, level, false) && is_up(edge, level, true);
   }
 
-  // Mask forms of the same question, for the planner's hot loop. `normal` and `strong` are
+  // Set forms of the same question, for the link layer and the checks: `normal` and `strong` are
   // disjoint; every other edge is unjammed.
+  EdgeSet active(const EdgeSet& normal, const EdgeSet& strong, const EdgeSet& boosted) const;
+  EdgeSet recoverable_edges(const EdgeSet& normal, const EdgeSet& strong) const;
+  // Edges that are down with no jamming and no boost: a valid scenario has none.
+  EdgeSet down_when_quiet() const;
+
+  // Mask forms, for the exact planner's hot loop (precondition: at most 64 edges).
   Mask active(Mask normal, Mask strong, Mask boosted) const {
     const Mask none = ~(normal | strong);
     auto level_up = [&](int level, Mask members) {
@@ -80,8 +86,6 @@ class LinkModel {
     const Mask none = ~(normal | strong) & low_bits(edges_);
     return (none & recoverable_[0]) | (normal & recoverable_[1]) | (strong & recoverable_[2]);
   }
-  // Edges that are down with no jamming and no boost: a valid scenario has none.
-  Mask down_when_quiet() const { return low_bits(edges_) & ~up_[0][0]; }
 
   // Signal-to-interference-plus-noise ratio of the SINR model (infinite noise-free links are
   // impossible: noise > 0 is required). For the binary model this is not defined and returns 0.
@@ -105,8 +109,15 @@ class LinkModel {
   Physics physics_ = Physics::nominal;
   int edges_ = 0;
   SinrParams params_;
-  // up_[level][boosted]: the edges that are up at that level and boost.
+  JamLevel level_of(const EdgeSet& normal, const EdgeSet& strong, int edge) const {
+    return strong.test(edge) ? JamLevel::strong
+                             : (normal.test(edge) ? JamLevel::normal : JamLevel::none);
+  }
+
+  // up_[level][boosted]: the edges that are up at that level and boost (the first 64: the Mask
+  // forms' tables); table_[e] bit 2 * level + boosted: the whole table, for is_up.
   std::array<std::array<Mask, 2>, 3> up_{};
+  std::vector<std::uint8_t> table_;
   std::array<Mask, 3> recoverable_{};
 };
 

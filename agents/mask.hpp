@@ -1,5 +1,6 @@
-// Bit sets of edges or nodes. Bit e stands for edge e (node e in node mode), so sets have a total
-// order (their integer value) that the planner's tie rules use, and iteration is always ascending.
+// 64-bit sets of edges or nodes: the exact planner's form (the model's sets are EdgeSets,
+// agents/edge_set.hpp). Bit e stands for edge e (node e in node mode), so sets have a total order
+// (their integer value) that the planner's tie rules use, and iteration is always ascending.
 #pragma once
 
 #include <bit>
@@ -10,7 +11,8 @@ namespace jamsim {
 
 using Mask = std::uint64_t;
 
-// Masks are 64-bit words: scenarios with more edges (or nodes, in node mode) are refused at load.
+// Masks are 64-bit words: the exact planner refuses graphs with more edges (or nodes, in node
+// mode) at load.
 inline constexpr int kMaxMaskBits = 64;
 
 // Without a popcnt instruction in the target (the x86-64 baseline has none), std::popcount is a

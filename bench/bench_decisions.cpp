@@ -95,7 +95,7 @@ double baseline_estimate(const Snapshot& s) {
   const JamGame game(s);
   std::vector<AttackerMove> attacks;
   if (s.who == Role::defender)
-    attacks.push_back({*s.attacker_now, 0, 0.0});
+    attacks.push_back({to_mask_action(*s.attacker_now), 0, 0.0});
   else
     game.attacker_moves(s.k, s.spent[0], attacks);
   double pairs = 0.0;
@@ -296,11 +296,13 @@ int repeat_cases(const Settings& cfg) {
     for (std::size_t i = 0; i < plan.actions.size(); ++i) {
       const Action& a = plan.actions[i];
       const Action& o = plan.expected_opponent[i];
-      std::printf(
-          " N=%llx S=%llx R=%llx vs N=%llx S=%llx R=%llx",
-          static_cast<unsigned long long>(a.normal), static_cast<unsigned long long>(a.strong),
-          static_cast<unsigned long long>(a.recover), static_cast<unsigned long long>(o.normal),
-          static_cast<unsigned long long>(o.strong), static_cast<unsigned long long>(o.recover));
+      std::printf(" N=%llx S=%llx R=%llx vs N=%llx S=%llx R=%llx",
+                  static_cast<unsigned long long>(a.normal.to_mask()),
+                  static_cast<unsigned long long>(a.strong.to_mask()),
+                  static_cast<unsigned long long>(a.recover.to_mask()),
+                  static_cast<unsigned long long>(o.normal.to_mask()),
+                  static_cast<unsigned long long>(o.strong.to_mask()),
+                  static_cast<unsigned long long>(o.recover.to_mask()));
     }
     std::printf(" x%d\n", cfg.repeat);
   }

@@ -171,7 +171,7 @@ inline Snapshot make_snapshot(const DecisionCase& c) {
   s.x = make_state(c.family, s.spec->graph.agents());
   if (c.who == Role::defender) {
     Action jam;
-    jam.normal = low_bits(std::min(c.budget, c.m));
+    jam.normal = EdgeSet::from_mask(low_bits(std::min(c.budget, c.m)), c.m);
     s.attacker_now = jam;
   }
   return s;

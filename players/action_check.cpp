@@ -5,19 +5,22 @@
 namespace jamsim {
 namespace {
 
-ActionProblem problem(ActionProblem::Kind kind, bool nodes, Mask which) {
+ActionProblem problem(ActionProblem::Kind kind, bool nodes, const EdgeSet& which = EdgeSet()) {
   ActionProblem p{kind};
   p.nodes = nodes;
   p.which = which;
-  p.first = which == 0 ? -1 : std::countr_zero(which);
+  which.for_each([&](int i) {
+    if (p.first < 0) p.first = i;
+  });
   return p;
 }
 
 // An attacker's sets of one kind of element (edges, or nodes in node mode).
-std::optional<ActionProblem> check_jam_sets(Mask normal, Mask strong, Mask all, bool nodes) {
-  if (const Mask outside = (normal | strong) & ~all; outside != 0)
+std::optional<ActionProblem> check_jam_sets(const EdgeSet& normal, const EdgeSet& strong,
+                                            const EdgeSet& all, bool nodes) {
+  if (const EdgeSet outside = (normal | strong) - all; outside.any())
     return problem(ActionProblem::Kind::out_of_range, nodes, outside);
-  if (const Mask both = normal & strong; both != 0)
+  if (const EdgeSet both = normal & strong; both.any())
     return problem(ActionProblem::Kind::not_disjoint, nodes, both);
   return std::nullopt;
 }
@@ -25,25 +28,25 @@ std::optional<ActionProblem> check_jam_sets(Mask normal, Mask strong, Mask all, 
 }  // namespace
 
 std::optional<ActionProblem> check_action_sets(const GameSpec& g, Role who, const Action& a) {
-  const Mask edges = g.graph.all_edges();
-  const Mask nodes = low_bits(g.graph.agents());
+  const EdgeSet edges = g.graph.all_edges();
+  const EdgeSet nodes = EdgeSet::all(g.graph.agents());
   if (who == Role::defender) {
-    if ((a.normal | a.strong | a.normal_nodes | a.strong_nodes) != 0)
-      return problem(ActionProblem::Kind::wrong_role, false, 0);
-    if (const Mask outside = a.recover & ~edges; outside != 0)
+    if (a.normal.any() || a.strong.any() || a.normal_nodes.any() || a.strong_nodes.any())
+      return problem(ActionProblem::Kind::wrong_role, false);
+    if (const EdgeSet outside = a.recover - edges; outside.any())
       return problem(ActionProblem::Kind::out_of_range, false, outside);
     return std::nullopt;
   }
-  if (a.recover != 0) return problem(ActionProblem::Kind::wrong_role, false, 0);
+  if (a.recover.any()) return problem(ActionProblem::Kind::wrong_role, false);
   if (g.mode == AttackMode::node) {
     if (auto p = check_jam_sets(a.normal_nodes, a.strong_nodes, nodes, true)) return p;
     const Action jammed = g.node_attack(a.normal_nodes, a.strong_nodes);
     if (jammed.normal != a.normal || jammed.strong != a.strong)
-      return problem(ActionProblem::Kind::node_mismatch, true, 0);
+      return problem(ActionProblem::Kind::node_mismatch, true);
     return std::nullopt;
   }
-  if ((a.normal_nodes | a.strong_nodes) != 0)
-    return problem(ActionProblem::Kind::node_mismatch, false, 0);
+  if (a.normal_nodes.any() || a.strong_nodes.any())
+    return problem(ActionProblem::Kind::node_mismatch, false);
   return check_jam_sets(a.normal, a.strong, edges, false);
 }
 

@@ -24,7 +24,7 @@ struct ActionProblem {
   };
   Kind kind;
   bool nodes = false;  // the elements are nodes (node mode), not edges
-  Mask which = 0;      // the offending elements, for out_of_range and not_disjoint
+  EdgeSet which{};     // the offending elements, for out_of_range and not_disjoint
   int first = -1;      // the lowest of them
   double cost = 0.0;   // for unaffordable: the action's cost, what was spent, the supply
   double spent = 0.0;

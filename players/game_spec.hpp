@@ -41,24 +41,51 @@ struct GameSpec {
 
   double attacker_cost(const Action& act) const {
     if (mode == AttackMode::node)
+      return cost_normal * act.normal_nodes.count() + cost_strong * act.strong_nodes.count();
+    return cost_normal * act.normal.count() + cost_strong * act.strong.count();
+  }
+  double defender_cost(const Action& act) const { return cost_recover * act.recover.count(); }
+  double cost(Role r, const Action& act) const {
+    return r == Role::attacker ? attacker_cost(act) : defender_cost(act);
+  }
+  // The exact planner's forms (players/game, players/search), in the same operations.
+  double attacker_cost(const MaskAction& act) const {
+    if (mode == AttackMode::node)
       return cost_normal * popcount(act.normal_nodes) + cost_strong * popcount(act.strong_nodes);
     return cost_normal * popcount(act.normal) + cost_strong * popcount(act.strong);
   }
-  double defender_cost(const Action& act) const { return cost_recover * popcount(act.recover); }
-  double cost(Role r, const Action& act) const {
+  double defender_cost(const MaskAction& act) const { return cost_recover * popcount(act.recover); }
+  double cost(Role r, const MaskAction& act) const {
     return r == Role::attacker ? attacker_cost(act) : defender_cost(act);
   }
 
   // The edge sets a node attack jams: every edge at a strongly attacked node is strong, every
   // other edge at a normally attacked node is normal (MODEL.md section 2).
-  Action node_attack(Mask normal_nodes, Mask strong_nodes) const {
+  Action node_attack(const EdgeSet& normal_nodes, const EdgeSet& strong_nodes) const {
     Action act;
     act.normal_nodes = normal_nodes;
     act.strong_nodes = strong_nodes;
-    for_each_bit(strong_nodes, [&](int v) { act.strong |= graph.incident(v); });
-    for_each_bit(normal_nodes, [&](int v) { act.normal |= graph.incident(v); });
+    act.normal = EdgeSet(graph.edge_count());
+    act.strong = EdgeSet(graph.edge_count());
+    strong_nodes.for_each([&](int v) { act.strong |= graph.incident(v); });
+    normal_nodes.for_each([&](int v) { act.normal |= graph.incident(v); });
+    act.normal -= act.strong;
+    return act;
+  }
+  MaskAction node_attack(Mask normal_nodes, Mask strong_nodes) const {
+    MaskAction act;
+    act.normal_nodes = normal_nodes;
+    act.strong_nodes = strong_nodes;
+    for_each_bit(strong_nodes, [&](int v) { act.strong |= graph.incident_mask(v); });
+    for_each_bit(normal_nodes, [&](int v) { act.normal |= graph.incident_mask(v); });
     act.normal &= ~act.strong;
     return act;
+  }
+  // Whether the exact planner's 64-bit masks hold this game's sets: at most 64 edges, and at most
+  // 64 nodes in node mode.
+  bool fits_masks() const {
+    return graph.edge_count() <= kMaxMaskBits &&
+           (mode != AttackMode::node || graph.agents() <= kMaxMaskBits);
   }
 
   // Stage payoff of the attacker, u^A = a z - b c; the defender's is its negative.

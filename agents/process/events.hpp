@@ -3,8 +3,8 @@
 #pragma once
 
 #include "agents/consensus.hpp"
+#include "agents/edge_set.hpp"
 #include "agents/link_model.hpp"
-#include "agents/mask.hpp"
 #include "sim/step.hpp"
 
 namespace jamsim {
@@ -26,7 +26,7 @@ struct RecoveryChanged {
 
 struct LinksSettled {
   Step k;
-  Mask active;
+  EdgeSet active;
 };
 
 struct SwarmUpdated {

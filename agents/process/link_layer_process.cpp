@@ -18,11 +18,11 @@ void LinkLayerProcess::handle(const Event& event, Kernel& kernel) {
   } else if (const auto* rec = event.as<RecoveryChanged>()) {
     boosted_[static_cast<std::size_t>(rec->edge)] = rec->boosted;
   } else if (event.as<SettleDue>() != nullptr) {
-    Mask active = 0;
+    EdgeSet active(model_.edges());
     for (int e = 0; e < model_.edges(); ++e)
       if (model_.is_up(e, level_[static_cast<std::size_t>(e)],
                        boosted_[static_cast<std::size_t>(e)]))
-        active |= bit(e);
+        active.set(e);
     const Step k = event.key.step;
     kernel.publish(id_, k, Phase::settle, LinksSettled{k, active});
     kernel.send(id_, id_, k + 1, Phase::settle, SettleDue{});

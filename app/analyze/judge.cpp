@@ -38,7 +38,7 @@ Verdict judge_all_apart(const Implication& im, const Outcome& run, const Context
   std::string when;
   if (run.strong_gap)
     when = fmt::format(" At step {} the attacker strongly jammed only [{}].", run.strong_gap->k,
-                       fmt::join(mask_to_list(run.strong_gap->strong), ", "));
+                       fmt::join(run.strong_gap->strong.to_list(), ", "));
   return {"inconsistent",
           fmt::format("The run has {}, fewer than n = {}.{}", observed_text(run), c.facts.n, when),
           im.entry->proven};

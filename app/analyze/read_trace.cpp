@@ -19,15 +19,15 @@ namespace {
 // `analyze --trace` and `jamsim trace` refuse a line alike.
 using TraceError = TraceInputError;
 
-Mask mask_of(const Json& list, int limit, const std::string& where) {
+EdgeSet set_of(const Json& list, int limit, const std::string& where) {
   if (!list.is_array()) throw TraceError(where + ": expected a list of indices");
-  Mask m = 0;
+  EdgeSet m(limit);
   for (const Json& item : list) {
     if (!item.is_number_integer()) throw TraceError(where + ": expected integer indices");
     const auto i = item.get<std::int64_t>();
     if (i < 0 || i >= limit)
       throw TraceError(where + ": index " + std::to_string(i) + " out of range");
-    m |= bit(static_cast<int>(i));
+    m.set(static_cast<int>(i));
   }
   return m;
 }
@@ -46,14 +46,18 @@ StepRow parse_step(const TraceRecord& r, const GameSpec& g, const std::string& w
   const int m = g.graph.edge_count();
   const int n = g.graph.agents();
   row.k = r.integer("k");
-  row.attack.normal = mask_of(r.at("normal"), m, where + ": normal");
-  row.attack.strong = mask_of(r.at("strong"), m, where + ": strong");
+  row.attack.normal = set_of(r.at("normal"), m, where + ": normal");
+  row.attack.strong = set_of(r.at("strong"), m, where + ": strong");
   if (g.mode == AttackMode::node) {
-    row.attack.normal_nodes = mask_of(r.at("normal_nodes"), n, where + ": normal_nodes");
-    row.attack.strong_nodes = mask_of(r.at("strong_nodes"), n, where + ": strong_nodes");
+    row.attack.normal_nodes = set_of(r.at("normal_nodes"), n, where + ": normal_nodes");
+    row.attack.strong_nodes = set_of(r.at("strong_nodes"), n, where + ": strong_nodes");
   }
-  row.recover = mask_of(r.at("recover"), m, where + ": recover");
-  row.active = mask_of(r.at("active"), m, where + ": active");
+  row.recover = set_of(r.at("recover"), m, where + ": recover");
+  // A step lists `active`, or past 64 edges the edges `down` (docs/trace.md): either reads.
+  if (r.has("active") || !r.has("down"))
+    row.active = set_of(r.at("active"), m, where + ": active");
+  else
+    row.active = g.graph.all_edges() - set_of(r.at("down"), m, where + ": down");
   row.components = int_field(r, "components");
   row.spent_a = r.number("spent_A");
   row.spent_d = r.number("spent_D");

@@ -17,8 +17,8 @@ using Json = nlohmann::ordered_json;
 struct StepRow {
   Step k = 0;
   Action attack;
-  Mask recover = 0;
-  Mask active = 0;
+  EdgeSet recover;
+  EdgeSet active;
   int components = 0;
   double spent_a = 0.0;
   double spent_d = 0.0;

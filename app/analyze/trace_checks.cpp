@@ -23,7 +23,7 @@ bool close(double x, double y) {
   return std::abs(x - y) <= kEnergySlack * (1.0 + std::max(std::abs(x), std::abs(y)));
 }
 
-Mask jammed_edges(const StepRow& r) {
+EdgeSet jammed_edges(const StepRow& r) {
   return r.attack.normal | r.attack.strong;
 }
 
@@ -35,7 +35,7 @@ void derive_outcome(Run& run, const Scenario& s) {
   const auto total = static_cast<Step>(run.steps.size());
   run.window_length = std::min(run.window, total);
   const auto from = static_cast<std::size_t>(total - run.window_length);
-  std::vector<Mask> recent;
+  std::vector<EdgeSet> recent;
   for (std::size_t i = from; i < run.steps.size(); ++i) recent.push_back(run.steps[i].active);
   // No step: the union of no graphs has no edge, so every agent is its own cluster (MODEL.md 9).
   run.clusters = union_clusters(g.graph, recent);
@@ -58,7 +58,7 @@ Outcome outcome_of(const Run& run, const GameSpec& g) {
   o.window_spend_a = run.window_spend_a;
   o.reserve_a = run.reserve_a;
   if (const StepRow* last = run.last()) o.wasted_d = last->wasted_d;
-  const Mask all = g.graph.all_edges();
+  const EdgeSet all = g.graph.all_edges();
   for (auto i = static_cast<std::size_t>(o.steps - o.window_length); i < run.steps.size(); ++i)
     if (run.steps[i].attack.strong != all) {
       o.strong_gap = StrongGap{run.steps[i].k, run.steps[i].attack.strong};
@@ -99,7 +99,7 @@ TraceCheck check_costs(const Run& run, const GameSpec& g) {
     const double cost_d = g.defender_cost(defence);
     const double waste =
         g.cost_recover *
-        popcount(r.recover & ~g.link.recoverable_mask(r.attack.normal, r.attack.strong));
+        (r.recover - g.link.recoverable_edges(r.attack.normal, r.attack.strong)).count();
     if (!close(r.spent_a - spent_a, cost_a) || !close(r.spent_d - spent_d, cost_d) ||
         !close(r.wasted_d - wasted, waste))
       fail(c, fmt::format("step {}: increments attacker {}, defender {}, waste {}; the "
@@ -117,10 +117,10 @@ TraceCheck check_links_jammed(const Run& run, const GameSpec& g) {
   TraceCheck c{"links", "section II-A", "every edge that is down was jammed at that step", true,
                ""};
   for (const StepRow& r : run.steps) {
-    const Mask unexplained = g.graph.all_edges() & ~r.active & ~jammed_edges(r);
-    if (unexplained != 0)
+    const EdgeSet unexplained = g.graph.all_edges() - r.active - jammed_edges(r);
+    if (unexplained.any())
       fail(c, fmt::format("step {}: edges [{}] down but not jammed", r.k,
-                          fmt::join(mask_to_list(unexplained), ", ")));
+                          fmt::join(unexplained.to_list(), ", ")));
   }
   return c;
 }
@@ -134,13 +134,13 @@ TraceCheck check_cut(const Run& run, const GameSpec& g, const GraphFacts& facts)
                                        facts.lambda),
                true, ""};
   for (const StepRow& r : run.steps) {
-    const Mask down = g.graph.all_edges() & ~r.active;
+    const EdgeSet down = g.graph.all_edges() - r.active;
     const int components = g.graph.component_count(r.active);
     if (components <= 1) continue;
-    if (node_mode ? (r.attack.normal_nodes | r.attack.strong_nodes) == 0
-                  : popcount(down) < facts.lambda)
-      fail(c, fmt::format("step {}: {} components with {} edges down", r.k, components,
-                          popcount(down)));
+    if (node_mode ? (r.attack.normal_nodes | r.attack.strong_nodes).none()
+                  : down.count() < facts.lambda)
+      fail(c,
+           fmt::format("step {}: {} components with {} edges down", r.k, components, down.count()));
   }
   return c;
 }

@@ -34,11 +34,11 @@ double finite_number(const Json& j, const std::string& peer, const std::string& 
 
 }  // namespace
 
-std::string swarm_step_message(Step k, Mask active, const State& x) {
+std::string swarm_step_message(Step k, const EdgeSet& active, const State& x) {
   Json j;
   j["type"] = "step";
   j["k"] = k;
-  j["active"] = codec::mask_json(active);
+  j["active"] = codec::set_json(active);
   j["x"] = codec::state_json(x);
   return j.dump();
 }

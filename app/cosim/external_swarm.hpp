@@ -39,7 +39,7 @@ class ExternalSwarmProcess final : public Process {
 };
 
 // The `step` message for step k (active edges E_k, and X[k] for reference).
-std::string swarm_step_message(Step k, Mask active, const State& x);
+std::string swarm_step_message(Step k, const EdgeSet& active, const State& x);
 // Parses and validates a `state` reply: X[k+1] as rows x cols. Throws PeerError naming `peer`
 // and the field.
 State parse_state_reply(const std::string& line, Step k, Eigen::Index rows, Eigen::Index cols,

@@ -42,9 +42,9 @@ LinkModel parse_sinr(const LinkModelInput& in) {
   } catch (const std::invalid_argument& e) {
     r.fail(in.section, e.what());
   }
-  const Mask quiet_down = link.down_when_quiet();
-  if (quiet_down != 0) {
-    const int e = std::countr_zero(quiet_down);
+  const EdgeSet quiet_down = link.down_when_quiet();
+  if (quiet_down.any()) {
+    const int e = quiet_down.to_list().front();
     r.fail(in.section, in.edge_label(e) + " is down with no jamming and no boost: SINR " +
                            yaml::format_number(link.sinr_of(e, JamLevel::none, false)) +
                            " < threshold " + yaml::format_number(p.threshold));

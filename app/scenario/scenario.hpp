@@ -35,7 +35,7 @@ const char* to_string(ExternalPeerConfig::Fallback fallback);
 struct PlayerConfig {
   const StrategyEntry* strategy = no_strategy();  // an entry of strategies(), never null
   ExternalPeerConfig external;                    // a strategy that takes a peer only
-  // Scripted actions as edge masks (node mode: node masks with the edges they jam filled in),
+  // Scripted actions as edge sets (node mode: node sets with the edges they jam filled in),
   // ascending by step, at most one per step; unlisted steps do nothing.
   std::vector<std::pair<Step, Action>> script;
 };

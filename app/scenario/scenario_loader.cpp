@@ -35,6 +35,7 @@
 #include "app/scenario/scenario_parser.hpp"
 #include "app/scenario/strategies.hpp"
 #include "app/scenario/yaml_reader.hpp"
+#include "players/game/jam_game.hpp"
 
 namespace jamsim {
 
@@ -224,6 +225,11 @@ PlayerConfig ScenarioParser::parse_player(Role role, const Val& v) {
     fallback_rh = config.external.fallback == ExternalPeerConfig::Fallback::rolling_horizon;
   }
 
+  // The exact planner plays in 64-bit masks: a player that plans (or falls back to planning) on a
+  // larger graph is refused here, at its strategy, rather than at its first decision.
+  if (traits.needs_horizon || fallback_rh)
+    if (const std::optional<std::string> why = exact_planner_refusal(spec_))
+      r_.fail(strategy_val, *why);
   parse_horizon_and_schedule(pf, traits, fallback_rh, strategy, ps);
   parse_player_script(role, pf, config, strategy, ps);
   spec_.players[static_cast<std::size_t>(index(role))] = ps;
@@ -233,9 +239,6 @@ PlayerConfig ScenarioParser::parse_player(Role role, const Val& v) {
 void ScenarioParser::parse_mode(const Val& mode) {
   if (r_.word(mode, {"edge", "node"}) != "node") return;
   spec_.mode = AttackMode::node;
-  if (n() > kMaxMaskBits)
-    r_.fail(mode, "jamsim keeps node sets in 64-bit masks; this graph has " + std::to_string(n()) +
-                      " agents (at most 64 in node mode)");
 }
 
 void ScenarioParser::parse_energy_and_cost(Role role, const Fields& pf, bool none, PlayerSpec& ps) {

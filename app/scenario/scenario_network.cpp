@@ -100,9 +100,6 @@ void ScenarioParser::parse_agents(const Val& v) {
 
 void ScenarioParser::parse_edges(const Val& v) {
   const std::vector<Val> items = r_.items(v);
-  if (items.size() > static_cast<std::size_t>(kMaxMaskBits))
-    r_.fail(v, "jamsim keeps edge sets in 64-bit masks; this graph has " +
-                   std::to_string(items.size()) + " edges (at most 64)");
   std::map<std::pair<int, int>, std::size_t> seen;
   for (std::size_t e = 0; e < items.size(); ++e) {
     const Val& item = items[e];
@@ -241,9 +238,12 @@ void ScenarioParser::check_no_overflow() const {
       r_.fail(energy->rho, "too large: the supply kappa + rho*k overflows a double within " +
                                std::to_string(kLongestRun) + " steps");
   }
+  // The most elements one action can hold (at least 64, the bound of the exact planner's masks).
+  const int most = std::max({kMaxMaskBits, spec_.graph.edge_count(), n()});
   for (const Val& cost : overflow_.costs)
-    if (static_cast<long double>(r_.number(cost)) * kMaxMaskBits > kHalfMax)
-      r_.fail(cost, "too large: the cost of jamming or recovering 64 edges overflows a double");
+    if (static_cast<long double>(r_.number(cost)) * most > kHalfMax)
+      r_.fail(cost, "too large: the cost of jamming or recovering " + std::to_string(most) +
+                        " edges overflows a double");
 }
 
 // Consensus keeps every coordinate within the range of x0 (each state is a convex combination),

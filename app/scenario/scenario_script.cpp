@@ -106,13 +106,13 @@ ScriptEntry ScenarioParser::parse_script_entry(Role role, const Val& item,
     const std::vector<int> normal = read_set(ef, "normal", node_mode);
     const std::vector<int> strong = read_set(ef, "strong", node_mode);
     if (node_mode) {
-      act = spec_.node_attack(list_to_mask(normal), list_to_mask(strong));
+      act = spec_.node_attack(EdgeSet::from_list(normal, n()), EdgeSet::from_list(strong, n()));
     } else {
-      act.normal = list_to_mask(normal);
-      act.strong = list_to_mask(strong);
+      act.normal = EdgeSet::from_list(normal, spec_.graph.edge_count());
+      act.strong = EdgeSet::from_list(strong, spec_.graph.edge_count());
     }
   } else {
-    act.recover = list_to_mask(read_set(ef, "recover", false));
+    act.recover = EdgeSet::from_list(read_set(ef, "recover", false), spec_.graph.edge_count());
   }
   if (const auto problem = check_action_sets(spec_, role, act))
     fail_action_sets(*problem, ef, item, node_mode);
@@ -128,7 +128,7 @@ void ScenarioParser::fail_action_sets(const ActionProblem& problem, const Fields
     if (const auto x = ef.get("strong"))
       for (const Val& mv : r_.items(*x)) {
         const int id = nodes ? agent_ref(mv) : edge_ref(mv);
-        if ((problem.which & bit(id)) == 0) continue;
+        if (!problem.which.test(id)) continue;
         const std::string what = nodes ? agent_label(id) : "edge " + std::to_string(id);
         r_.fail(mv, what + " is also in normal (normal and strong must be disjoint)");
       }

@@ -21,9 +21,9 @@ using codec::action_json;
 using codec::schedule_json;
 using codec::state_json;
 
-std::string csv_list(Mask m) {
+std::string csv_list(const EdgeSet& m) {
   std::string out;
-  for_each_bit(m, [&](int e) {
+  m.for_each([&](int e) {
     if (!out.empty()) out += ';';
     out += std::to_string(e);
   });
@@ -218,14 +218,20 @@ void Recorder::write_step(Step k) {
   Json j;
   j["type"] = "step";
   j["k"] = k;
-  j["normal"] = codec::mask_json(current_.attack.normal);
-  j["strong"] = codec::mask_json(current_.attack.strong);
+  j["normal"] = codec::set_json(current_.attack.normal);
+  j["strong"] = codec::set_json(current_.attack.strong);
   if (mode == AttackMode::node) {
-    j["normal_nodes"] = codec::mask_json(current_.attack.normal_nodes);
-    j["strong_nodes"] = codec::mask_json(current_.attack.strong_nodes);
+    j["normal_nodes"] = codec::set_json(current_.attack.normal_nodes);
+    j["strong_nodes"] = codec::set_json(current_.attack.strong_nodes);
   }
-  j["recover"] = codec::mask_json(current_.defence.recover);
-  j["active"] = codec::mask_json(current_.active);
+  j["recover"] = codec::set_json(current_.defence.recover);
+  // Past 64 edges a step lists the edges that are down, not the (mostly full) active set
+  // (docs/trace.md, "Step records"); up to 64 it stays as it always was.
+  const Graph& graph = scenario_.game->graph;
+  if (graph.edge_count() <= kMaxMaskBits)
+    j["active"] = codec::set_json(current_.active);
+  else
+    j["down"] = codec::set_json(graph.all_edges() - current_.active);
   j["x"] = state_json(x_);
   j["z"] = current_.z;
   j["c"] = current_.c;
@@ -273,7 +279,7 @@ void Recorder::summarise_window() {
   const auto first = recent_.size() - static_cast<std::size_t>(length);
   const double before = first > 0 ? recent_[first - 1].spent_attacker : 0.0;
   summary_.window_spent_attacker = recent_.back().spent_attacker - before;
-  const Mask all = scenario_.game->graph.all_edges();
+  const EdgeSet all = scenario_.game->graph.all_edges();
   for (std::size_t i = first; i < recent_.size(); ++i)
     if (recent_[i].strong != all) {
       summary_.strong_gap = StrongGap{recent_[i].k, recent_[i].strong};
@@ -290,8 +296,8 @@ void Recorder::finish(Kernel& kernel) {
   const std::size_t from = active_history_.size() > window ? active_history_.size() - window : 0;
   // After no step the union has no edge: every agent is its own cluster (MODEL.md section 9).
   summary_.clusters = union_clusters(
-      graph, std::vector<Mask>(active_history_.begin() + static_cast<std::ptrdiff_t>(from),
-                               active_history_.end()));
+      graph, std::vector<EdgeSet>(active_history_.begin() + static_cast<std::ptrdiff_t>(from),
+                                  active_history_.end()));
   const double tol = cluster_tol_;
   summary_.cluster_tol = tol;
   summary_.state_groups = state_groups(x_, tol);

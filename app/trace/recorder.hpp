@@ -25,7 +25,7 @@ struct MeasureDue {};
 // A step of the summary window at which the attacker strongly jammed less than every edge.
 struct StrongGap {
   Step k = 0;
-  Mask strong = 0;  // what it strongly jammed then
+  EdgeSet strong;  // what it strongly jammed then
 };
 
 // Everything here is computed as the run goes, with or without a trace, and equals what the
@@ -78,7 +78,7 @@ class Recorder final : public Process {
     std::array<double, 2> spent{};
     std::array<double, 2> supply{};
     double wasted = 0.0;
-    Mask active = 0;
+    EdgeSet active;
     double z = 0.0;
     double c = 0.0;
     int components = 0;
@@ -87,7 +87,7 @@ class Recorder final : public Process {
   struct RecentStep {
     Step k = 0;
     double spent_attacker = 0.0;
-    Mask strong = 0;
+    EdgeSet strong;
   };
   void write(const std::string& line);
   void write_step(Step k);
@@ -106,7 +106,7 @@ class Recorder final : public Process {
   std::array<double, 2> supply_{};
   double wasted_ = 0.0;
   State x_;
-  std::vector<Mask> active_history_;
+  std::vector<EdgeSet> active_history_;
   std::deque<RecentStep> recent_;  // the last window + 1 steps
   Step window_;
   double cluster_tol_;

@@ -64,6 +64,7 @@ constexpr Field kFields[] = {
     {"step", "strong_nodes", Kind::integers},
     {"step", "recover", Kind::integers},
     {"step", "active", Kind::integers},
+    {"step", "down", Kind::integers},
     {"step", "x", Kind::array},
     {"step", "z", Kind::number},
     {"step", "c", Kind::number},

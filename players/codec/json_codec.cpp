@@ -2,8 +2,8 @@
 
 namespace jamsim::codec {
 
-Json mask_json(Mask m) {
-  return Json(mask_to_list(m));
+Json set_json(const EdgeSet& s) {
+  return Json(s.to_list());
 }
 
 Json state_json(const State& x) {
@@ -24,14 +24,14 @@ Json action_json(Role who, Step k, const Action& a, AttackMode mode) {
   Json j;
   j["k"] = k;
   if (who == Role::attacker) {
-    j["normal"] = mask_json(a.normal);
-    j["strong"] = mask_json(a.strong);
+    j["normal"] = set_json(a.normal);
+    j["strong"] = set_json(a.strong);
     if (mode == AttackMode::node) {
-      j["normal_nodes"] = mask_json(a.normal_nodes);
-      j["strong_nodes"] = mask_json(a.strong_nodes);
+      j["normal_nodes"] = set_json(a.normal_nodes);
+      j["strong_nodes"] = set_json(a.strong_nodes);
     }
   } else {
-    j["recover"] = mask_json(a.recover);
+    j["recover"] = set_json(a.recover);
   }
   return j;
 }

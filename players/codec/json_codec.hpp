@@ -17,8 +17,8 @@ namespace jamsim::codec {
 
 using Json = nlohmann::ordered_json;
 
-// A mask as its set bits, ascending: [0, 3].
-Json mask_json(Mask m);
+// A set as its members, ascending: [0, 3].
+Json set_json(const EdgeSet& s);
 // One number per agent when the state is one-dimensional, else one list per agent.
 Json state_json(const State& x);
 // {"k", and "normal"/"strong" (+ "normal_nodes"/"strong_nodes" in node mode) or "recover"}.

@@ -28,8 +28,8 @@ Plan follow_equilibrium_path(const JamGame& game, const Snapshot& snapshot, int 
       plan.has_value = true;
       plan.value = attacker ? r.value : -r.value;
     }
-    Action own;
-    Action other;
+    MaskAction own;
+    MaskAction other;
     if (attacker) {
       own = r.attack;
       other.recover = r.recover;
@@ -37,8 +37,11 @@ Plan follow_equilibrium_path(const JamGame& game, const Snapshot& snapshot, int 
       own.recover = r.recover;
       other = r.attack;
     }
-    plan.actions.push_back(own);
-    plan.expected_opponent.push_back(other);
+    // The planner's masks become the model's sets here, at its boundary.
+    const int edges = game.spec().graph.edge_count();
+    const int nodes = game.spec().graph.agents();
+    plan.actions.push_back(to_action(own, edges, nodes));
+    plan.expected_opponent.push_back(to_action(other, edges, nodes));
     State next;
     game.step(x, r.attack, r.recover, next);
     x = std::move(next);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 namespace jamsim {
 namespace {
@@ -28,6 +29,41 @@ void bounded_subsets(Mask universe, int limit, std::vector<Mask>& out) {
   grow(grow, 0, 0, limit);
   std::sort(out.begin(), out.end());
 }
+
+std::vector<std::pair<Step, MaskAction>> mask_actions(
+    const std::vector<std::pair<Step, Action>>& actions) {
+  std::vector<std::pair<Step, MaskAction>> out;
+  out.reserve(actions.size());
+  for (const auto& [k, a] : actions) out.emplace_back(k, to_mask_action(a));
+  return out;
+}
+
+std::optional<MaskAction> mask_action(const std::optional<Action>& a) {
+  if (!a) return std::nullopt;
+  return to_mask_action(*a);
+}
+
+// The snapshot's spec, once it is known to fit the planner's 64-bit masks.
+const std::shared_ptr<const GameSpec>& fitting(const Snapshot& s) {
+  if (const std::optional<std::string> why = exact_planner_refusal(*s.spec))
+    throw std::invalid_argument(*why);
+  return s.spec;
+}
+
+}  // namespace
+
+std::optional<std::string> exact_planner_refusal(const GameSpec& g) {
+  if (g.fits_masks()) return std::nullopt;
+  const bool nodes = g.mode == AttackMode::node && g.graph.agents() > kMaxMaskBits;
+  return "the exact planner (rolling-horizon, planner method exact) keeps its sets in 64-bit "
+         "masks: at most 64 edges, and 64 agents in node mode; this graph has " +
+         (nodes ? std::to_string(g.graph.agents()) + " agents"
+                : std::to_string(g.graph.edge_count()) + " edges") +
+         ". Use an approximate planner: `planner: {method: restricted}` or "
+         "`planner: {method: greedy}`";
+}
+
+namespace {
 
 // How many unit actions of `unit` cost fit in `budget` (with the energy tolerance).
 int fits(double budget, double unit) {
@@ -81,14 +117,15 @@ double JamGame::attacker_budget(const Snapshot& s) {
 }
 
 JamGame::JamGame(const Snapshot& s)
-    : JamGame(s, build_attacker_moves(*s.spec, attacker_move_key(*s.spec, attacker_budget(s)))) {}
+    : JamGame(s,
+              build_attacker_moves(*fitting(s), attacker_move_key(*s.spec, attacker_budget(s)))) {}
 
 JamGame::JamGame(const Snapshot& s, std::shared_ptr<const AttackerMoveList> moves)
-    : spec_(s.spec),
+    : spec_(fitting(s)),
       who_(s.who),
       k_(s.k),
-      known_(s.opponent_commitments),
-      attacker_now_(s.attacker_now),
+      known_(mask_actions(s.opponent_commitments)),
+      attacker_now_(mask_action(s.attacker_now)),
       all_attacker_moves_(std::move(moves)) {
   const GameSpec& g = *spec_;
   end_ = k_ + g.player(who_).horizon - 1;
@@ -97,14 +134,14 @@ JamGame::JamGame(const Snapshot& s, std::shared_ptr<const AttackerMoveList> move
   f_q_ = d_q_ ? std::min(*d_q_ + q.horizon - 1, end_) : end_;
 }
 
-std::optional<Action> JamGame::known_move(Role who, Step t) const {
+std::optional<MaskAction> JamGame::known_move(Role who, Step t) const {
   if (who == who_) return std::nullopt;
   if (who == Role::attacker && t == k_ && attacker_now_) return attacker_now_;
   if (d_q_ && t >= *d_q_) return std::nullopt;
   const auto it = std::lower_bound(known_.begin(), known_.end(), t,
                                    [](const auto& entry, Step step) { return entry.first < step; });
   if (it != known_.end() && it->first == t) return it->second;
-  return Action{};
+  return MaskAction{};
 }
 
 void JamGame::attacker_moves(Step t, double spent, std::vector<AttackerMove>& out) const {
@@ -114,7 +151,7 @@ void JamGame::attacker_moves(Step t, double spent, std::vector<AttackerMove>& ou
     if (e.affordable(spent, t, mv.cost)) out.push_back(mv);
 }
 
-void JamGame::defender_moves(Step t, double spent, const Action& attack,
+void JamGame::defender_moves(Step t, double spent, const MaskAction& attack,
                              std::vector<Mask>& out) const {
   const Mask down = spec_->link.recoverable_mask(attack.normal, attack.strong);
   const double budget = spec_->player(Role::defender).energy.supply(t) - spent;
@@ -134,12 +171,13 @@ bool JamGame::rich(Role who, Step t, double spent) const {
   return e.rho + kEnergyTolerance >= all && spent + all <= e.supply(t) + kEnergyTolerance;
 }
 
-void JamGame::step(const State& x, const Action& attack, Mask recover, State& next) const {
+void JamGame::step(const State& x, const MaskAction& attack, Mask recover, State& next) const {
   const GameSpec& g = *spec_;
   consensus_step(g.graph, g.link.active(attack.normal, attack.strong, recover), x, next);
 }
 
-StageOutcome JamGame::stage(const State& x, const Action& attack, Mask recover, State& next) const {
+StageOutcome JamGame::stage(const State& x, const MaskAction& attack, Mask recover,
+                            State& next) const {
   const GameSpec& g = *spec_;
   StageOutcome out;
   out.active = g.link.active(attack.normal, attack.strong, recover);

@@ -7,15 +7,21 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "players/snapshot.hpp"
 
 namespace jamsim {
 
+// Why the exact planner cannot play this game (more edges, or nodes in node mode, than its 64-bit
+// masks hold), naming the approximate methods; nullopt when it can. JamGame throws
+// std::invalid_argument with it; the loader refuses such a scenario with it.
+std::optional<std::string> exact_planner_refusal(const GameSpec& spec);
+
 struct AttackerMove {
-  Action action;  // edges jammed (and nodes, in node mode)
-  int count;      // |N| + |S|, in nodes in node mode
+  MaskAction action;  // edges jammed (and nodes, in node mode)
+  int count;          // |N| + |S|, in nodes in node mode
   double cost;
 };
 
@@ -61,7 +67,7 @@ class JamGame {
 
   // The move of `who` at stage t when it is known to the decider (MODEL.md section 7), else
   // nullopt.
-  std::optional<Action> known_move(Role who, Step t) const;
+  std::optional<MaskAction> known_move(Role who, Step t) const;
 
   // Attacker moves affordable at stage t after `spent`, ascending by (mask(S), mask(N)) (node
   // masks in node mode); the empty move is always first.
@@ -70,18 +76,18 @@ class JamGame {
   // is the affordable part of it.
   const std::vector<AttackerMove>& all_attacker_moves() const { return *all_attacker_moves_; }
   // Free defender moves: every affordable subset of the edges a boost would bring up, ascending.
-  void defender_moves(Step t, double spent, const Action& attack, std::vector<Mask>& out) const;
+  void defender_moves(Step t, double spent, const MaskAction& attack, std::vector<Mask>& out) const;
 
   // Rich at stage t (rule 1 of section 8): can afford acting on everything at t and forever after.
   bool rich(Role who, Step t, double spent) const;
 
   // The active set and payoff of stage t, and X[t+1] written into `next`.
-  StageOutcome stage(const State& x, const Action& attack, Mask recover, State& next) const;
+  StageOutcome stage(const State& x, const MaskAction& attack, Mask recover, State& next) const;
   // X[t+1] alone, as stage() writes it: without z and c, which a plan's path does not need (c
   // cost a quarter of a one-node decision).
-  void step(const State& x, const Action& attack, Mask recover, State& next) const;
+  void step(const State& x, const MaskAction& attack, Mask recover, State& next) const;
 
-  double attacker_cost(const Action& a) const { return spec_->attacker_cost(a); }
+  double attacker_cost(const MaskAction& a) const { return spec_->attacker_cost(a); }
   double defender_cost(Mask recover) const { return spec_->cost_recover * popcount(recover); }
   bool affordable(Role who, double spent, Step t, double cost) const {
     return spec_->player(who).energy.affordable(spent, t, cost);
@@ -95,8 +101,8 @@ class JamGame {
   Step end_;
   std::optional<Step> d_q_;
   Step f_q_;
-  std::vector<std::pair<Step, Action>> known_;  // opponent's known moves, by step
-  std::optional<Action> attacker_now_;
+  std::vector<std::pair<Step, MaskAction>> known_;  // opponent's known moves, by step
+  std::optional<MaskAction> attacker_now_;
   std::shared_ptr<const AttackerMoveList> all_attacker_moves_;  // within the window's budget
   mutable std::vector<double> group_index_;  // c of each active mask, filled lazily (m <= 20)
   mutable std::vector<char> group_known_;

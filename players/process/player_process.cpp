@@ -151,9 +151,9 @@ AttackerProcess::AttackerProcess(std::shared_ptr<const GameSpec> spec, State x0,
 
 void AttackerProcess::apply(const Action& action, Step k, Kernel& kernel) {
   for (int e = 0; e < game().graph.edge_count(); ++e) {
-    const JamLevel level = (action.strong & bit(e)) != 0   ? JamLevel::strong
-                           : (action.normal & bit(e)) != 0 ? JamLevel::normal
-                                                           : JamLevel::none;
+    const JamLevel level = action.strong.test(e)   ? JamLevel::strong
+                           : action.normal.test(e) ? JamLevel::normal
+                                                   : JamLevel::none;
     auto& current = level_[static_cast<std::size_t>(e)];
     if (level == current) continue;
     current = level;
@@ -168,12 +168,15 @@ DefenderProcess::DefenderProcess(std::shared_ptr<const GameSpec> spec, State x0,
 void DefenderProcess::apply(const Action& action, Step k, Kernel& kernel) {
   // Every recovered edge is paid for; those that were not down-and-recoverable are waste.
   const Action attack = attacker_now().value_or(Action{});
-  const Mask useful = game().link.recoverable_mask(attack.normal, attack.strong);
-  account().add_waste(game().cost_recover * popcount(action.recover & ~useful));
+  const EdgeSet useful = game().link.recoverable_edges(attack.normal, attack.strong);
+  account().add_waste(game().cost_recover * (action.recover - useful).count());
   for (int e = 0; e < game().graph.edge_count(); ++e) {
-    const bool on = (action.recover & bit(e)) != 0;
-    if (on == ((boosted_ & bit(e)) != 0)) continue;
-    boosted_ ^= bit(e);
+    const bool on = action.recover.test(e);
+    if (on == boosted_.test(e)) continue;
+    if (on)
+      boosted_.set(e);
+    else
+      boosted_.reset(e);
     kernel.publish(id(), k, act_phase(), RecoveryChanged{e, on, game().link.tx_power(on)});
   }
 }

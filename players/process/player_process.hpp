@@ -91,7 +91,7 @@ class DefenderProcess final : public PlayerProcess {
 
  private:
   void apply(const Action& action, Step k, Kernel& kernel) override;
-  Mask boosted_ = 0;
+  EdgeSet boosted_;
 };
 
 }  // namespace jamsim

@@ -11,7 +11,7 @@ namespace {
 
 struct Outcome {
   double value = 0.0;  // attacker's payoff summed from this stage to the game's end
-  Action attack;
+  MaskAction attack;
   Mask recover = 0;
 };
 
@@ -38,13 +38,13 @@ class Enumeration {
         attacker_chooses = false;
       } else if (decider == Role::defender && q_elsewhere) {
         // The attacker's move is its choice in its own zero-sum game to q_end.
-        const Action a = solve(x, spent_a, spent_d, t, q_end, false).attack;
+        const MaskAction a = solve(x, spent_a, spent_d, t, q_end, false).attack;
         attacks.push_back({a, 0, game_.attacker_cost(a)});
         attacker_chooses = false;
       }
     }
     if (attacker_chooses) game_.attacker_moves(t, spent_a, attacks);
-    const std::optional<Action> known_defence =
+    const std::optional<MaskAction> known_defence =
         own ? game_.known_move(Role::defender, t) : std::nullopt;
     const bool defender_elsewhere = decider == Role::attacker && q_elsewhere && !known_defence;
 
@@ -77,8 +77,8 @@ class Enumeration {
 
  private:
   // Stage payoff of the pair plus the value of the game from the state it leads to.
-  double pair_value(const State& x, double spent_a, double spent_d, Step t, const Action& attack,
-                    Mask recover, Step end, bool own) {
+  double pair_value(const State& x, double spent_a, double spent_d, Step t,
+                    const MaskAction& attack, Mask recover, Step end, bool own) {
     State next;
     const StageOutcome out = game_.stage(x, attack, recover, next);
     return out.attacker_payoff + solve(next, spent_a + game_.attacker_cost(attack),
@@ -88,7 +88,7 @@ class Enumeration {
 
   // The defender's reply to `attack` (it minimises the attacker's value) and that value.
   std::pair<Mask, double> defender_choice(const State& x, double spent_a, double spent_d, Step t,
-                                          const Action& attack, Step end, bool own) {
+                                          const MaskAction& attack, Step end, bool own) {
     std::vector<Mask> moves;
     game_.defender_moves(t, spent_d, attack, moves);
     std::vector<Candidate> values;

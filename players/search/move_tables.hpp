@@ -21,7 +21,7 @@ struct MoveLinks {
   Mask boosted = 0;  // active with every edge boosted
   int down_count = 0;
 
-  static MoveLinks of(const LinkModel& link, const Action& a) {
+  static MoveLinks of(const LinkModel& link, const MaskAction& a) {
     const Mask down = link.recoverable_mask(a.normal, a.strong);
     return {down, link.active(a.normal, a.strong, 0), link.active(a.normal, a.strong, ~Mask{0}),
             popcount(down)};

@@ -5,6 +5,8 @@
 #include <atomic>
 #include <cstdio>
 #include <memory>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -70,6 +72,9 @@ void check_move_list(const Snapshot& snapshot, const PlannerOptions& options) {
 }  // namespace
 
 Plan RollingHorizonPlanner::plan(const Snapshot& snapshot, int steps) const {
+  // Before any move list is built: its masks hold 64 edges (the loader refuses such scenarios).
+  if (const std::optional<std::string> why = exact_planner_refusal(*snapshot.spec))
+    throw std::invalid_argument(*why);
   check_move_list(snapshot, options_);
   const std::shared_ptr<const MoveTable> moves =
       moves_->get(snapshot.spec, JamGame::attacker_budget(snapshot));

@@ -28,7 +28,7 @@ class PlannerLimitError : public Error {
 // The value of a game node and the moves chosen there.
 struct NodeResult {
   double value = 0.0;  // attacker's payoff summed from this stage to the game's end
-  Action attack;       // attacker's move at this stage
+  MaskAction attack;   // attacker's move at this stage
   Mask recover = 0;    // defender's move at this stage (its reply to `attack`)
 };
 

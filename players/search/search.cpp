@@ -341,7 +341,7 @@ Search::Node Search::make_node(const double* x, int depth, double spent_a, doubl
   nd.own = own;
   bool known_defence = false;
   if (own)
-    if (const std::optional<Action> known = game.known_move(Role::defender, t)) {
+    if (const std::optional<MaskAction> known = game.known_move(Role::defender, t)) {
       known_defence = true;
       nd.known_recover = known->recover;
     }

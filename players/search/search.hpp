@@ -52,7 +52,7 @@ enum class Bound : unsigned char { exact, at_most, at_least };
 struct Result {
   Bound kind = Bound::exact;
   double value = 0.0;  // V, or the bound
-  Action attack;       // the moves chosen (exact results only)
+  MaskAction attack;   // the moves chosen (exact results only)
   Mask recover = 0;
 };
 

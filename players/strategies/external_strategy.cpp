@@ -86,11 +86,11 @@ class ReplyReader {
     fail(path, "expected an integer, got " + describe(j));
   }
 
-  // A list of distinct indices in 0..count-1, as a mask.
-  Mask index_set(const Json& j, const std::string& path, int count, const char* what) const {
+  // A list of distinct indices in 0..count-1, as a set.
+  EdgeSet index_set(const Json& j, const std::string& path, int count, const char* what) const {
     if (!j.is_array())
       fail(path, "expected a list of " + std::string(what) + " indices, got " + describe(j));
-    Mask m = 0;
+    EdgeSet m(count);
     for (std::size_t i = 0; i < j.size(); ++i) {
       const std::string item = path + "[" + std::to_string(i) + "]";
       const std::int64_t v = integer(j[i], item);
@@ -98,9 +98,9 @@ class ReplyReader {
         fail(item, std::string(what) + " index " + std::to_string(v) +
                        " is out of range: the network has " + std::to_string(count) + " " + what +
                        "s" + (count > 0 ? " (0.." + std::to_string(count - 1) + ")" : ""));
-      if ((m & bit(static_cast<int>(v))) != 0)
+      if (m.test(static_cast<int>(v)))
         fail(item, std::string(what) + " " + std::to_string(v) + " is listed twice");
-      m |= bit(static_cast<int>(v));
+      m.set(static_cast<int>(v));
     }
     return m;
   }
@@ -277,9 +277,9 @@ std::optional<Plan> parse_plan_reply(const std::string& line, const Snapshot& s,
                                 " of a plan made at step " + std::to_string(s.k) + "), got " +
                                 std::to_string(at));
     }
-    auto set = [&](const char* key, int count, const char* what) -> Mask {
+    auto set = [&](const char* key, int count, const char* what) -> EdgeSet {
       const auto it = a.find(key);
-      return it == a.end() ? Mask{0} : r.index_set(*it, path + "." + key, count, what);
+      return it == a.end() ? EdgeSet(count) : r.index_set(*it, path + "." + key, count, what);
     };
     Action act;
     if (attacker) {
@@ -287,8 +287,8 @@ std::optional<Plan> parse_plan_reply(const std::string& line, const Snapshot& s,
       const char* sk = node_mode ? "strong_nodes" : "strong";
       const int count = node_mode ? n : m;
       const char* what = node_mode ? "node" : "edge";
-      const Mask normal = set(nk, count, what);
-      const Mask strong = set(sk, count, what);
+      const EdgeSet normal = set(nk, count, what);
+      const EdgeSet strong = set(sk, count, what);
       if (node_mode) {
         act = g.node_attack(normal, strong);
       } else {

@@ -15,10 +15,16 @@ using ::testing::ElementsAre;
 TEST(Clustering, UnionClusters) {
   // 0 - 1 - 2 - 3.
   const Graph g(4, {{0, 1}, {1, 2}, {2, 3}}, {0.2, 0.2, 0.2});
-  EXPECT_THAT(union_clusters(g, {0b001, 0b100}), ElementsAre(ElementsAre(0, 1), ElementsAre(2, 3)));
-  EXPECT_THAT(union_clusters(g, {0b001, 0b100, 0b010}), ElementsAre(ElementsAre(0, 1, 2, 3)));
+  auto sets = [](std::vector<Mask> masks) {
+    std::vector<EdgeSet> out;
+    for (const Mask m : masks) out.push_back(EdgeSet::from_mask(m, 3));
+    return out;
+  };
+  EXPECT_THAT(union_clusters(g, sets({0b001, 0b100})),
+              ElementsAre(ElementsAre(0, 1), ElementsAre(2, 3)));
+  EXPECT_THAT(union_clusters(g, sets({0b001, 0b100, 0b010})), ElementsAre(ElementsAre(0, 1, 2, 3)));
   // The same set twice is the same set once.
-  EXPECT_THAT(union_clusters(g, {0b010, 0b010}),
+  EXPECT_THAT(union_clusters(g, sets({0b010, 0b010})),
               ElementsAre(ElementsAre(0), ElementsAre(1, 2), ElementsAre(3)));
   // No active set: singletons.
   EXPECT_THAT(union_clusters(g, {}),

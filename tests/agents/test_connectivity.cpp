@@ -56,7 +56,7 @@ std::vector<int> brute_theta(const Graph& g) {
   std::vector<int> theta(static_cast<std::size_t>(m), 0);
   for (Mask removed = 1; removed <= low_bits(m); ++removed) {
     const auto i = static_cast<std::size_t>(popcount(removed) - 1);
-    theta[i] = std::max(theta[i], g.component_count(g.all_edges() & ~removed));
+    theta[i] = std::max(theta[i], g.component_count(g.all_edges_mask() & ~removed));
   }
   return theta;
 }
@@ -64,8 +64,8 @@ std::vector<int> brute_theta(const Graph& g) {
 // Edge connectivity from its definition: the smallest removed set that disconnects.
 int brute_lambda(const Graph& g) {
   int best = g.edge_count();
-  for (Mask removed = 1; removed <= g.all_edges(); ++removed)
-    if (!g.connected(g.all_edges() & ~removed)) best = std::min(best, popcount(removed));
+  for (Mask removed = 1; removed <= g.all_edges_mask(); ++removed)
+    if (!g.connected(g.all_edges_mask() & ~removed)) best = std::min(best, popcount(removed));
   return best;
 }
 
@@ -74,8 +74,8 @@ int brute_kappa(const Graph& g) {
   const int n = g.agents();
   int best = n - 1;
   for (Mask deleted = 1; deleted < low_bits(n); ++deleted) {
-    Mask kept = g.all_edges();
-    for_each_bit(deleted, [&](int v) { kept &= ~g.incident(v); });
+    Mask kept = g.all_edges_mask();
+    for_each_bit(deleted, [&](int v) { kept &= ~g.incident_mask(v); });
     // Deleted nodes are isolated in (V, kept); what is left is disconnected iff the number of
     // components exceeds the deleted count by two or more.
     if (g.component_count(kept) - popcount(deleted) >= 2) best = std::min(best, popcount(deleted));

@@ -27,7 +27,7 @@ TEST(Graph, Accessors) {
   EXPECT_EQ(g.edge(1).v, 1);
   EXPECT_EQ(g.weight(2), 0.3);
   EXPECT_THAT(g.weights(), ElementsAre(0.1, 0.2, 0.3));
-  EXPECT_EQ(g.all_edges(), Mask{0b111});
+  EXPECT_EQ(g.all_edges_mask(), Mask{0b111});
 }
 
 TEST(Graph, PathComponentsAndGroupIndexByHand) {
@@ -56,7 +56,7 @@ TEST(Graph, PathComponentsAndGroupIndexByHand) {
 TEST(Graph, LabelsAreTheSmallestMemberWhateverTheEdgeOrder) {
   // Edges listed so that union order would otherwise pick larger roots.
   const Graph g(6, {{3, 4}, {4, 1}, {5, 2}, {2, 0}}, {0.1, 0.1, 0.1, 0.1});
-  const Mask all = g.all_edges();
+  const Mask all = g.all_edges_mask();
   EXPECT_THAT(g.component_labels(all), ElementsAre(0, 1, 0, 1, 1, 0));
   EXPECT_THAT(g.components(all), ElementsAre(ElementsAre(0, 2, 5), ElementsAre(1, 3, 4)));
   EXPECT_EQ(g.component_count(all), 2);
@@ -74,26 +74,26 @@ TEST(Graph, LabelsAreTheSmallestMemberWhateverTheEdgeOrder) {
 TEST(Graph, GroupIndexOfACycleWithAChord) {
   // Fig. 2 of the paper: 0-1, 1-2, 2-3, 1-3.
   const Graph g(4, {{0, 1}, {1, 2}, {2, 3}, {1, 3}}, {0.2, 0.2, 0.2, 0.2});
-  EXPECT_EQ(g.group_index(g.all_edges()), 0.0);
+  EXPECT_EQ(g.group_index(g.all_edges_mask()), 0.0);
   // Cut agent 0 off (edge 0 down): 9 + 1 - 16 = -6.
   EXPECT_EQ(g.group_index(0b1110), -6.0);
   // Only edge 2 (2-3): {0}, {1}, {2,3}: 1 + 1 + 4 - 16 = -10.
   EXPECT_EQ(g.group_index(0b0100), -10.0);
   // Dropping one triangle edge keeps it connected.
   EXPECT_EQ(g.component_count(0b1011), 1);
-  EXPECT_EQ(g.all_edges(), Mask{0b1111});
+  EXPECT_EQ(g.all_edges_mask(), Mask{0b1111});
 }
 
 TEST(Graph, IncidentMasks) {
   const Graph p = path3();
-  EXPECT_EQ(p.incident(0), Mask{0b01});
-  EXPECT_EQ(p.incident(1), Mask{0b11});
-  EXPECT_EQ(p.incident(2), Mask{0b10});
+  EXPECT_EQ(p.incident_mask(0), Mask{0b01});
+  EXPECT_EQ(p.incident_mask(1), Mask{0b11});
+  EXPECT_EQ(p.incident_mask(2), Mask{0b10});
   const Graph g(4, {{0, 1}, {1, 2}, {2, 3}, {1, 3}}, {0.2, 0.2, 0.2, 0.2});
-  EXPECT_EQ(g.incident(0), Mask{0b0001});
-  EXPECT_EQ(g.incident(1), Mask{0b1011});
-  EXPECT_EQ(g.incident(2), Mask{0b0110});
-  EXPECT_EQ(g.incident(3), Mask{0b1100});
+  EXPECT_EQ(g.incident_mask(0), Mask{0b0001});
+  EXPECT_EQ(g.incident_mask(1), Mask{0b1011});
+  EXPECT_EQ(g.incident_mask(2), Mask{0b0110});
+  EXPECT_EQ(g.incident_mask(3), Mask{0b1100});
 }
 
 TEST(Graph, WeightSums) {
@@ -157,18 +157,31 @@ std::vector<Edge> complete12(int count) {
   return out;
 }
 
-TEST(Graph, AtMost64Edges) {
-  EXPECT_THAT(error_of(12, complete12(65), std::vector<double>(65, 0.01)), HasSubstr("64"));
+TEST(Graph, EdgeSetsPast64Edges) {
+  // All 66 edges of the complete graph: edge 65 is (10, 11).
+  const Graph big(12, complete12(66), std::vector<double>(66, 0.01));
+  EXPECT_EQ(big.all_edges().count(), 66);
+  EXPECT_TRUE(big.connected(big.all_edges()));
+  EXPECT_EQ(big.incident(11).to_list(),
+            (std::vector<int>{10, 20, 29, 37, 44, 50, 55, 59, 62, 64, 65}));
+  EXPECT_EQ(big.component_count(EdgeSet::from_list({65}, 66)), 11);
+  EXPECT_EQ(big.components(EdgeSet::from_list({64, 65}, 66)).back(), (std::vector<int>{9, 10, 11}));
+  EXPECT_EQ(big.group_index(EdgeSet::from_list({65}, 66)), 4.0 + 10.0 - 144.0);
+  // Without edge 65 and the other edges at agent 11, it is cut off.
+  EXPECT_FALSE(big.connected(big.all_edges() - big.incident(11)));
+}
+
+TEST(Graph, MaskFormsAt64Edges) {
   const Graph g(12, complete12(64), std::vector<double>(64, 0.01));
   EXPECT_EQ(g.edge_count(), 64);
-  EXPECT_EQ(g.all_edges(), ~Mask{0});
-  EXPECT_TRUE(g.connected(g.all_edges()));
+  EXPECT_EQ(g.all_edges_mask(), ~Mask{0});
+  EXPECT_TRUE(g.connected(g.all_edges_mask()));
   // Edge 63, the top bit, is (9, 10).
   EXPECT_EQ(g.edge(63).u, 9);
   EXPECT_EQ(g.edge(63).v, 10);
-  EXPECT_NE(g.incident(9) & bit(63), Mask{0});
-  EXPECT_NE(g.incident(10) & bit(63), Mask{0});
-  EXPECT_EQ(g.incident(11) & bit(63), Mask{0});
+  EXPECT_NE(g.incident_mask(9) & bit(63), Mask{0});
+  EXPECT_NE(g.incident_mask(10) & bit(63), Mask{0});
+  EXPECT_EQ(g.incident_mask(11) & bit(63), Mask{0});
   EXPECT_EQ(g.component_count(bit(63)), 11);
 }
 

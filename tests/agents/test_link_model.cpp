@@ -38,7 +38,7 @@ TEST(BinaryLinkModel, TruthTable) {
     EXPECT_TRUE(m.recoverable(e, JamLevel::normal));
     EXPECT_FALSE(m.recoverable(e, JamLevel::strong));
   }
-  EXPECT_EQ(m.down_when_quiet(), Mask{0});
+  EXPECT_EQ(m.down_when_quiet().to_mask(), Mask{0});
 }
 
 TEST(BinaryLinkModel, MaskForms) {
@@ -120,7 +120,7 @@ TEST(SinrLinkModel, DefaultsRestoreNormalButNotStrong) {
   EXPECT_FALSE(m.recoverable(0, JamLevel::strong));
   EXPECT_EQ(m.recoverable_mask(0b01, 0b10), Mask{0b01});
   EXPECT_EQ(m.active(0b01, 0b10, 0b11), Mask{0b01});
-  EXPECT_EQ(m.down_when_quiet(), Mask{0});
+  EXPECT_EQ(m.down_when_quiet().to_mask(), Mask{0});
   EXPECT_EQ(m.jam_power(JamLevel::none), 0.0);
   EXPECT_EQ(m.jam_power(JamLevel::normal), 1.0);
   EXPECT_EQ(m.jam_power(JamLevel::strong), 4.0);
@@ -182,7 +182,7 @@ TEST(SinrLinkModel, DownWhenQuiet) {
   SinrParams p;
   p.gains = {1.0, 0.5};  // edge 1: 0.5 / 1 < 1 even with no jamming
   const LinkModel m = LinkModel::sinr(p, 2);
-  EXPECT_EQ(m.down_when_quiet(), Mask{0b10});
+  EXPECT_EQ(m.down_when_quiet().to_mask(), Mask{0b10});
   EXPECT_TRUE(m.recoverable(1, JamLevel::none));  // a boost (1.0) brings it up
 }
 
@@ -248,12 +248,21 @@ TEST(LinkModel, TabulatedModelAnswersFromItsRuleUnderItsOwnName) {
       EXPECT_EQ(m.is_up(0, level, boosted), level != JamLevel::strong);
       EXPECT_EQ(m.is_up(1, level, boosted), boosted);
     }
-  EXPECT_EQ(m.down_when_quiet(), Mask{0b10});
+  EXPECT_EQ(m.down_when_quiet().to_mask(), Mask{0b10});
   EXPECT_EQ(m.recoverable_mask(Mask{0}, Mask{0}), Mask{0b10});
   EXPECT_EQ(m.jam_power(JamLevel::strong), 2.0);  // the binary model's nominal units
-  EXPECT_THROW((void)LinkModel::tabulated(LinkModel::Kind("too-big"), 65,
-                                          [](int, JamLevel, bool) { return true; }),
-               std::invalid_argument);
+  // Past 64 edges the table holds every edge: the set forms and is_up agree on edge 99.
+  const LinkModel big =
+      LinkModel::tabulated(LinkModel::Kind("big"), 100, [](int e, JamLevel level, bool boosted) {
+        return e != 99 || level == JamLevel::none || boosted;
+      });
+  EXPECT_FALSE(big.is_up(99, JamLevel::normal, false));
+  EXPECT_TRUE(big.is_up(98, JamLevel::normal, false));
+  const EdgeSet jammed = EdgeSet::from_list({70, 99}, 100);
+  EXPECT_EQ((EdgeSet::all(100) - big.active(jammed, EdgeSet(100), EdgeSet(100))).to_list(),
+            std::vector<int>{99});
+  EXPECT_EQ(big.recoverable_edges(jammed, EdgeSet(100)).to_list(), std::vector<int>{99});
+  EXPECT_TRUE(big.active(jammed, EdgeSet(100), EdgeSet::from_list({99}, 100)).test(99));
 }
 
 }  // namespace

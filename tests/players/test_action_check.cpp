@@ -22,8 +22,8 @@ GameSpec path_game(AttackMode mode) {
 
 Action attack(Mask normal, Mask strong) {
   Action a;
-  a.normal = normal;
-  a.strong = strong;
+  a.normal = EdgeSet::from_mask(normal, kMaxMaskBits);
+  a.strong = EdgeSet::from_mask(strong, kMaxMaskBits);
   return a;
 }
 
@@ -31,7 +31,7 @@ TEST(ActionCheck, ALegalAffordableActionHasNoProblem) {
   const GameSpec g = path_game(AttackMode::edge);
   EXPECT_EQ(check_action(g, Role::attacker, attack(0b01, 0b10), 0.0, 0), std::nullopt);
   Action recover;
-  recover.recover = 0b11;
+  recover.recover = EdgeSet::from_mask(0b11, kMaxMaskBits);
   EXPECT_EQ(check_action(g, Role::defender, recover, 0.0, 0), std::nullopt);
 }
 
@@ -39,7 +39,7 @@ TEST(ActionCheck, AnEdgeBothNormalAndStrongIsNotDisjoint) {
   const auto p = check_action_sets(path_game(AttackMode::edge), Role::attacker, attack(0b11, 0b10));
   ASSERT_TRUE(p.has_value());
   EXPECT_EQ(p->kind, Kind::not_disjoint);
-  EXPECT_EQ(p->which, Mask{0b10});
+  EXPECT_EQ(p->which.to_mask(), Mask{0b10});
   EXPECT_EQ(p->first, 1);
   EXPECT_FALSE(p->nodes);
 }
@@ -51,39 +51,45 @@ TEST(ActionCheck, AnEdgeTheNetworkLacksIsOutOfRange) {
   EXPECT_EQ(p->kind, Kind::out_of_range);
   EXPECT_EQ(p->first, 2);
   Action recover;
-  recover.recover = 0b1000;
+  recover.recover = EdgeSet::from_mask(0b1000, kMaxMaskBits);
   EXPECT_EQ(check_action_sets(g, Role::defender, recover)->kind, Kind::out_of_range);
 }
 
 TEST(ActionCheck, EachRoleTakesOnlyItsOwnSets) {
   const GameSpec g = path_game(AttackMode::edge);
   Action recover;
-  recover.recover = 0b01;
+  recover.recover = EdgeSet::from_mask(0b01, kMaxMaskBits);
   EXPECT_EQ(check_action_sets(g, Role::attacker, recover)->kind, Kind::wrong_role);
   EXPECT_EQ(check_action_sets(g, Role::defender, attack(0b01, 0))->kind, Kind::wrong_role);
 }
 
+EdgeSet nodes(Mask m) {
+  return EdgeSet::from_mask(m, 3);
+}
+
 TEST(ActionCheck, NodeModeEdgeSetsMustBeWhatTheNodesJam) {
   const GameSpec g = path_game(AttackMode::node);
-  EXPECT_EQ(check_action_sets(g, Role::attacker, g.node_attack(0b001, 0b100)), std::nullopt);
-  Action forged = g.node_attack(0b001, 0);
-  forged.strong = 0b10;
+  EXPECT_EQ(check_action_sets(g, Role::attacker, g.node_attack(nodes(0b001), nodes(0b100))),
+            std::nullopt);
+  Action forged = g.node_attack(EdgeSet::from_mask(0b001, 3), EdgeSet(3));
+  forged.strong = EdgeSet::from_mask(0b10, kMaxMaskBits);
   EXPECT_EQ(check_action_sets(g, Role::attacker, forged)->kind, Kind::node_mismatch);
   // Edge mode takes no node sets.
-  EXPECT_EQ(
-      check_action_sets(path_game(AttackMode::edge), Role::attacker, g.node_attack(0b1, 0))->kind,
-      Kind::node_mismatch);
+  EXPECT_EQ(check_action_sets(path_game(AttackMode::edge), Role::attacker,
+                              g.node_attack(nodes(0b1), nodes(0)))
+                ->kind,
+            Kind::node_mismatch);
 }
 
 TEST(ActionCheck, ANodeBothNormalAndStrongIsNotDisjoint) {
   const GameSpec g = path_game(AttackMode::node);
-  const auto p = check_action_sets(g, Role::attacker, g.node_attack(0b011, 0b010));
+  const auto p = check_action_sets(g, Role::attacker, g.node_attack(nodes(0b011), nodes(0b010)));
   ASSERT_TRUE(p.has_value());
   EXPECT_EQ(p->kind, Kind::not_disjoint);
   EXPECT_TRUE(p->nodes);
   EXPECT_EQ(p->first, 1);
   Action outside;
-  outside.normal_nodes = 0b1000;
+  outside.normal_nodes = EdgeSet::from_mask(0b1000, kMaxMaskBits);
   EXPECT_EQ(check_action_sets(g, Role::attacker, outside)->kind, Kind::out_of_range);
 }
 

@@ -85,13 +85,13 @@ inline Action random_attack(std::mt19937& rng, const GameSpec& g) {
     const Mask strong =
         static_cast<Mask>(pick(rng, 0, 7)) & nodes & (pick(rng, 0, 2) == 0 ? nodes : 0);
     const Mask normal = static_cast<Mask>(pick(rng, 0, 15)) & nodes & ~strong;
-    return g.node_attack(normal, strong);
+    return to_action(g.node_attack(normal, strong), g.graph.edge_count(), g.graph.agents());
   }
-  Action a;
-  a.strong = static_cast<Mask>(pick(rng, 0, 63)) & g.graph.all_edges() &
+  MaskAction a;
+  a.strong = static_cast<Mask>(pick(rng, 0, 63)) & g.graph.all_edges_mask() &
              (pick(rng, 0, 2) == 0 ? ~Mask{0} : 0);
-  a.normal = static_cast<Mask>(pick(rng, 0, 63)) & g.graph.all_edges() & ~a.strong;
-  return a;
+  a.normal = static_cast<Mask>(pick(rng, 0, 63)) & g.graph.all_edges_mask() & ~a.strong;
+  return to_action(a, g.graph.edge_count(), g.graph.agents());
 }
 
 struct Decision {
@@ -153,7 +153,8 @@ inline Decision random_decision(std::mt19937& rng, int min_m = 2, int max_m = 6,
     if (q == Role::attacker)
       a = random_attack(rng, *spec);
     else
-      a.recover = static_cast<Mask>(pick(rng, 0, 63)) & spec->graph.all_edges();
+      a.recover =
+          EdgeSet::from_mask(static_cast<Mask>(pick(rng, 0, 63)) & spec->graph.all_edges_mask(), m);
     s.opponent_commitments.emplace_back(t, affordable(a, t));
   }
   s.spec = spec;

@@ -65,19 +65,20 @@ inline Snapshot make_snapshot(std::shared_ptr<const GameSpec> spec, Role who, St
   return s;
 }
 
+// Sets of at most 64 edges, as in the planner's tests.
 inline Action normal(Mask m) {
   Action a;
-  a.normal = m;
+  a.normal = EdgeSet::from_mask(m, kMaxMaskBits);
   return a;
 }
 inline Action strong(Mask m) {
   Action a;
-  a.strong = m;
+  a.strong = EdgeSet::from_mask(m, kMaxMaskBits);
   return a;
 }
 inline Action recover(Mask m) {
   Action a;
-  a.recover = m;
+  a.recover = EdgeSet::from_mask(m, kMaxMaskBits);
   return a;
 }
 

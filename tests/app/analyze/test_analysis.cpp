@@ -119,14 +119,15 @@ std::string fake_trace(const Scenario& s, const std::vector<StepPlan>& plan, dou
   for (std::size_t k = 0; k < plan.size(); ++k) {
     const StepPlan& p = plan[k];
     Action a;
-    a.normal = p.normal;
-    a.strong = p.strong;
+    a.normal = EdgeSet::from_mask(p.normal, g.graph.edge_count());
+    a.strong = EdgeSet::from_mask(p.strong, g.graph.edge_count());
     Action d;
-    d.recover = p.recover;
+    d.recover = EdgeSet::from_mask(p.recover, g.graph.edge_count());
     spent_a += g.attacker_cost(a);
     spent_d += g.defender_cost(d);
     wasted += g.cost_recover * popcount(p.recover & ~p.normal);
-    const Mask active = (g.graph.all_edges() & ~(p.normal | p.strong)) | (p.recover & p.normal);
+    const Mask active =
+        (g.graph.all_edges_mask() & ~(p.normal | p.strong)) | (p.recover & p.normal);
     actives.push_back(active);
     const auto step = static_cast<Step>(k);
     Json j = {{"type", "step"},

@@ -29,9 +29,10 @@ class HandMadeRun : public ::testing::Test {
   void add_step(Mask normal, Mask strong = 0) {
     StepRow r;
     r.k = static_cast<Step>(run.steps.size());
-    r.attack.normal = normal;
-    r.attack.strong = strong;
-    r.active = g.graph.all_edges() & ~(normal | strong);
+    const int m = g.graph.edge_count();
+    r.attack.normal = EdgeSet::from_mask(normal, m);
+    r.attack.strong = EdgeSet::from_mask(strong, m);
+    r.active = EdgeSet::from_mask(g.graph.all_edges_mask() & ~(normal | strong), m);
     r.components = g.graph.component_count(r.active);
     const double before = run.steps.empty() ? 0.0 : run.steps.back().spent_a;
     r.spent_a = before + g.attacker_cost(r.attack);
@@ -85,7 +86,7 @@ TEST_F(HandMadeRun, AnIncrementThatIsNotTheActionsCostBreaksTheCostCheck) {
 
 TEST_F(HandMadeRun, AnEdgeDownThatNobodyJammedBreaksTheLinkCheck) {
   jam_edge_one_for(3);
-  run.steps[0].active = 0;
+  run.steps[0].active = EdgeSet::from_mask(0, kMaxMaskBits);
   const TraceCheck check = check_links_jammed(run, g);
   EXPECT_FALSE(check.passed);
   EXPECT_EQ(check.detail, "step 0: edges [0] down but not jammed");
@@ -93,8 +94,8 @@ TEST_F(HandMadeRun, AnEdgeDownThatNobodyJammedBreaksTheLinkCheck) {
 
 TEST_F(HandMadeRun, TheFirstFailureIsTheOneReported) {
   jam_edge_one_for(3);
-  run.steps[1].active = 0;
-  run.steps[2].active = 0;
+  run.steps[1].active = EdgeSet::from_mask(0, kMaxMaskBits);
+  run.steps[2].active = EdgeSet::from_mask(0, kMaxMaskBits);
   EXPECT_THAT(check_links_jammed(run, g).detail, HasSubstr("step 1:"));
 }
 

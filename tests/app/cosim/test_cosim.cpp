@@ -889,8 +889,8 @@ TEST(CosimProtocol, PlanRepliesAreValidatedLikeScriptedActions) {
       parse_plan_reply(R"({"type":"plan","k":2,"actions":[{"normal":[1]},{"k":3,"strong":[0]}]})",
                        s, 2, "attacker peer");
   ASSERT_TRUE(ok.has_value());
-  EXPECT_EQ(ok->actions[0].normal, Mask{2});
-  EXPECT_EQ(ok->actions[1].strong, Mask{1});
+  EXPECT_EQ(ok->actions[0].normal.to_mask(), Mask{2});
+  EXPECT_EQ(ok->actions[1].strong.to_mask(), Mask{1});
   EXPECT_FALSE(parse_plan_reply(R"({"type":"plan","k":0,"actions":[]})", s, 2, "p").has_value())
       << "a late plan of an earlier decision is skipped";
 
@@ -956,8 +956,8 @@ defender: {strategy: none}
   const auto plan =
       parse_plan_reply(R"({"type":"plan","k":0,"actions":[{"strong_nodes":[1]}]})", s, 1, "p");
   ASSERT_TRUE(plan.has_value());
-  EXPECT_EQ(plan->actions[0].strong, Mask{3}) << "both edges at node 1";
-  EXPECT_EQ(plan->actions[0].strong_nodes, Mask{2});
+  EXPECT_EQ(plan->actions[0].strong.to_mask(), Mask{3}) << "both edges at node 1";
+  EXPECT_EQ(plan->actions[0].strong_nodes.to_mask(), Mask{2});
   EXPECT_THAT(plan_error(s, 1, R"({"type":"plan","k":0,"actions":[{"strong":[1]}]})"),
               HasSubstr("plan.actions[0].strong: in node mode the attacker names nodes"));
   EXPECT_THAT(plan_error(s, 1, R"({"type":"plan","k":0,"actions":[{"normal_nodes":[3]}]})"),
@@ -969,8 +969,8 @@ TEST(CosimProtocol, DecideMessageCarriesTheSnapshot) {
   Snapshot s =
       snapshot_of(kTop + network() + kScriptedAttacker + kScriptedDefender, Role::defender, 2);
   s.spent = {1.0, 0.5};
-  s.attacker_now = Action{Mask{2}, 0, 0, 0, 0};
-  s.opponent_commitments = {{3, Action{0, Mask{2}, 0, 0, 0}}};
+  s.attacker_now = Action{EdgeSet::from_list({1}, 2), {}, {}, {}, {}};
+  s.opponent_commitments = {{3, Action{{}, EdgeSet::from_list({1}, 2), {}, {}, {}}}};
   const Json j = Json::parse(decide_message(s, 2));
   EXPECT_EQ(j["type"], "decide");
   EXPECT_EQ(j["k"], 2);

@@ -37,7 +37,7 @@ const std::string kNet =
     "network: {agents: 3, edges: [[0, 1], [1, 2]], weights: 0.25, x0: [1, 2, 4]}\n";
 const std::string kIdle = "attacker: {strategy: none}\ndefender: {strategy: none}\n";
 
-// A path over `agents` agents, for the 64-bit mask limits.
+// A path over `agents` agents, for the exact planner's 64-bit mask limits.
 std::string path_network(int agents) {
   std::string edges;
   std::string x0;
@@ -194,14 +194,19 @@ std::vector<ErrorCase> cases() {
 )" + kIdle,
        "network.edges", 5,
        "the graph is disconnected: agent 3 (d) is unreachable from agent 0 (a)"},
-      {"TooManyEdges", kTop + path_network(66) + kIdle, "network.edges", 5,
-       "jamsim keeps edge sets in 64-bit masks; this graph has 65 edges (at most 64)"},
-      {"TooManyNodesForNodeMode",
+      {"ExactPlannerPast64Edges",
+       kTop + path_network(66) +
+           "attacker:\n  strategy: rolling-horizon\n  energy: {kappa: 3, rho: 1}\n"
+           "  cost: {normal: 1, strong: 2}\n  horizon: 2\ndefender: {strategy: none}\n",
+       "attacker.strategy", 9,
+       "this graph has 65 edges. Use an approximate planner: `planner: {method: restricted}` or "
+       "`planner: {method: greedy}`"},
+      {"ExactPlannerPast64NodesInNodeMode",
        kTop + path_network(65) +
-           "attacker:\n  mode: node\n  strategy: none\ndefender: {strategy: none}\n",
-       "attacker.mode", 9,
-       "jamsim keeps node sets in 64-bit masks; this graph has 65 agents (at most 64 in node "
-       "mode)"},
+           "attacker:\n  mode: node\n  strategy: none\ndefender:\n  strategy: rolling-horizon\n"
+           "  energy: {kappa: 3, rho: 1}\n  cost: {recover: 1}\n  horizon: 2\n",
+       "defender.strategy", 12,
+       "at most 64 edges, and 64 agents in node mode; this graph has 65 agents"},
 
       // ----- network: weights and x0
       {"WeightsLength", kTop + R"(network:

@@ -209,13 +209,13 @@ defender:
   EXPECT_EQ(s.attacker.strategy, strategies().find("scripted"));
   ASSERT_EQ(s.attacker.script.size(), 2u);
   EXPECT_EQ(s.attacker.script[0].first, 2);
-  EXPECT_EQ(s.attacker.script[0].second.normal, Mask{0b01});
-  EXPECT_EQ(s.attacker.script[0].second.strong, Mask{0b10});
+  EXPECT_EQ(s.attacker.script[0].second.normal.to_mask(), Mask{0b01});
+  EXPECT_EQ(s.attacker.script[0].second.strong.to_mask(), Mask{0b10});
   EXPECT_EQ(s.attacker.script[1].first, 5);
-  EXPECT_EQ(s.attacker.script[1].second.normal, Mask{0b10});
-  EXPECT_EQ(s.attacker.script[1].second.strong, Mask{0});
+  EXPECT_EQ(s.attacker.script[1].second.normal.to_mask(), Mask{0b10});
+  EXPECT_EQ(s.attacker.script[1].second.strong.to_mask(), Mask{0});
   ASSERT_EQ(s.defender.script.size(), 2u);
-  EXPECT_EQ(s.defender.script[0].second.recover, Mask{0b01});
+  EXPECT_EQ(s.defender.script[0].second.recover.to_mask(), Mask{0b01});
   EXPECT_TRUE(s.defender.script[1].second.empty());
   // Scripted players decide every step with a one-step horizon unless told otherwise.
   const PlayerSpec& a = s.game->player(Role::attacker);
@@ -245,11 +245,11 @@ defender: {strategy: none}
   EXPECT_EQ(s.game->mode, AttackMode::node);
   ASSERT_EQ(s.attacker.script.size(), 1u);
   const Action& act = s.attacker.script[0].second;
-  EXPECT_EQ(act.normal_nodes, Mask{0b0001});
-  EXPECT_EQ(act.strong_nodes, Mask{0b0100});
+  EXPECT_EQ(act.normal_nodes.to_mask(), Mask{0b0001});
+  EXPECT_EQ(act.strong_nodes.to_mask(), Mask{0b0100});
   // Node c (2) jams edges 1 (b-c) and 2 (c-d) strongly; node a (0) the rest of its edges: 0, 3.
-  EXPECT_EQ(act.strong, Mask{0b0110});
-  EXPECT_EQ(act.normal, Mask{0b1001});
+  EXPECT_EQ(act.strong.to_mask(), Mask{0b0110});
+  EXPECT_EQ(act.normal.to_mask(), Mask{0b1001});
   EXPECT_EQ(s.game->attacker_cost(act), 4.0);
 }
 

@@ -21,7 +21,7 @@ class GreedyJammer final : public jamsim::Strategy {
       const jamsim::Step k = s.k + i;
       for (int e = 0; e < g.graph.edge_count(); ++e) {
         jamsim::Action more = a;
-        more.normal |= jamsim::bit(e);
+        more.normal.set(e);
         if (g.player(jamsim::Role::attacker)
                 .energy.affordable(spent, k, g.cost(jamsim::Role::attacker, more)))
           a = more;
@@ -51,7 +51,7 @@ int main() {
   const jamsim::Plan mine = greedy.decide(s, 1);
   const jamsim::Plan exact = jamsim::RollingHorizonPlanner(jamsim::PlannerOptions{}).plan(s, 1);
   std::printf("greedy jams %d edges; the planner's plan has %zu action(s) from %llu nodes\n",
-              jamsim::popcount(mine.actions.at(0).normal), exact.actions.size(),
+              mine.actions.at(0).normal.count(), exact.actions.size(),
               static_cast<unsigned long long>(exact.nodes));
-  return mine.actions.at(0).normal == 0 || exact.actions.size() != 1 ? 1 : 0;
+  return mine.actions.at(0).normal.none() || exact.actions.size() != 1 ? 1 : 0;
 }

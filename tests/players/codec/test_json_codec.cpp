@@ -17,16 +17,17 @@ TEST(JsonCodec, MultiDimensionalStateIsOneListPerAgent) {
   EXPECT_EQ(codec::state_json(x).dump(), "[[1.0,2.0],[3.0,4.0]]");
 }
 
-TEST(JsonCodec, MaskIsItsSetBitsAscending) {
-  EXPECT_EQ(codec::mask_json(0b1001).dump(), "[0,3]");
-  EXPECT_EQ(codec::mask_json(0).dump(), "[]");
+TEST(JsonCodec, SetIsItsMembersAscending) {
+  EXPECT_EQ(codec::set_json(EdgeSet::from_mask(0b1001, 4)).dump(), "[0,3]");
+  EXPECT_EQ(codec::set_json(EdgeSet(4)).dump(), "[]");
+  EXPECT_EQ(codec::set_json(EdgeSet::from_list({130, 2, 64}, 131)).dump(), "[2,64,130]");
 }
 
 TEST(JsonCodec, AttackerActionNamesNodesOnlyInNodeMode) {
   Action a;
-  a.normal = 0b01;
-  a.strong = 0b10;
-  a.normal_nodes = 0b100;
+  a.normal = EdgeSet::from_mask(0b01, kMaxMaskBits);
+  a.strong = EdgeSet::from_mask(0b10, kMaxMaskBits);
+  a.normal_nodes = EdgeSet::from_mask(0b100, kMaxMaskBits);
   EXPECT_EQ(codec::action_json(Role::attacker, 4, a, AttackMode::edge).dump(),
             R"({"k":4,"normal":[0],"strong":[1]})");
   EXPECT_EQ(codec::action_json(Role::attacker, 4, a, AttackMode::node).dump(),
@@ -35,7 +36,7 @@ TEST(JsonCodec, AttackerActionNamesNodesOnlyInNodeMode) {
 
 TEST(JsonCodec, DefenderActionIsItsRecoveries) {
   Action a;
-  a.recover = 0b110;
+  a.recover = EdgeSet::from_mask(0b110, kMaxMaskBits);
   EXPECT_EQ(codec::action_json(Role::defender, 0, a, AttackMode::node).dump(),
             R"({"k":0,"recover":[1,2]})");
 }

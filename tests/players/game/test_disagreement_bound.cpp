@@ -39,7 +39,7 @@ TEST(DisagreementCeiling, HoldsAlongRandomRunsAndStaysCloseToZ) {
     State next;
     for (int s = 1; s <= stages; ++s) {
       const auto active = static_cast<Mask>(pick(rng, 0, 1 << std::min(g.edge_count(), 20)));
-      consensus_step(g, active & g.all_edges(), x, next);
+      consensus_step(g, active & g.all_edges_mask(), x, next);
       x = next;
       ASSERT_LE(disagreement(x), disagreement_ceiling(z0, m, n, d, most, s))
           << "run " << run << ", stage " << s;

@@ -32,7 +32,7 @@ TEST(JamGameRules, AttackerMovesAscendByStrongThenNormalMask) {
     EXPECT_LT(prev, cur);
     EXPECT_EQ(moves[i].action.strong & moves[i].action.normal, 0u);
   }
-  EXPECT_EQ(moves.front().action, Action{});
+  EXPECT_EQ(moves.front().action, MaskAction{});
   // With 8 of the 10 spent, a budget of 2 leaves out what costs more.
   game.attacker_moves(0, 8.0, moves);
   EXPECT_EQ(moves.size(), 6u);  // empty, N{0}, N{1}, N{0,1}, S{0}, S{1}
@@ -79,14 +79,14 @@ TEST(JamGameRules, DefenderMovesAreAffordableSubsetsOfRecoverableEdges) {
   g.defender = {1, 1, 1, 1};
   const JamGame game(make_snapshot(make_game(g), Role::defender, 0, kX0, 0, 0, Action{}));
   std::vector<Mask> moves;
-  Action attack;
+  MaskAction attack;
   attack.normal = 0b01;
   attack.strong = 0b10;
   game.defender_moves(0, 0.0, attack, moves);
   EXPECT_EQ(moves, (std::vector<Mask>{0, 0b01}));
-  game.defender_moves(0, 0.0, test::normal(0b11), moves);
+  game.defender_moves(0, 0.0, to_mask_action(test::normal(0b11)), moves);
   EXPECT_EQ(moves, (std::vector<Mask>{0, 0b01, 0b10}));  // budget 1: one edge at most
-  game.defender_moves(1, 0.0, test::normal(0b11), moves);
+  game.defender_moves(1, 0.0, to_mask_action(test::normal(0b11)), moves);
   EXPECT_EQ(moves, (std::vector<Mask>{0, 0b01, 0b10, 0b11}));
 }
 
@@ -107,12 +107,12 @@ TEST(JamGameRules, KnownMovesFollowSectionSix) {
   Snapshot s1 = make_snapshot(spec, Role::attacker, 1, kX0);
   s1.opponent_commitments = {{1, test::recover(0b01)}};
   const JamGame a1(s1);
-  EXPECT_EQ(a1.known_move(Role::defender, 1), test::recover(0b01));
+  EXPECT_EQ(a1.known_move(Role::defender, 1), to_mask_action(test::recover(0b01)));
   EXPECT_FALSE(a1.known_move(Role::defender, 2).has_value());
   EXPECT_EQ(a1.opponent_horizon_end(), 3);
   // The defender at k=0 sees the attacker's move of step 0 and nothing after it.
   const JamGame d0(make_snapshot(spec, Role::defender, 0, kX0, 0, 0, test::normal(0b10)));
-  EXPECT_EQ(d0.known_move(Role::attacker, 0), test::normal(0b10));
+  EXPECT_EQ(d0.known_move(Role::attacker, 0), to_mask_action(test::normal(0b10)));
   EXPECT_FALSE(d0.known_move(Role::attacker, 1).has_value());
   EXPECT_FALSE(d0.known_move(Role::defender, 0).has_value());  // its own moves are free
 }
@@ -123,7 +123,7 @@ TEST(JamGameRules, AnOpponentWithoutDecisionsIsKnownToDoNothing) {
   g.defender.period = std::nullopt;
   const JamGame game(make_snapshot(make_game(g), Role::attacker, 0, kX0));
   EXPECT_FALSE(game.opponent_free_from().has_value());
-  for (Step t = 0; t < 3; ++t) EXPECT_EQ(game.known_move(Role::defender, t), Action{});
+  for (Step t = 0; t < 3; ++t) EXPECT_EQ(game.known_move(Role::defender, t), MaskAction{});
 }
 
 }  // namespace

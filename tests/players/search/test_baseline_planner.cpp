@@ -30,9 +30,10 @@ using test::random_decision;
 std::string describe(const Plan& p) {
   std::string out = "value " + std::to_string(p.value) + " actions";
   for (const Action& a : p.actions)
-    out += " (" + std::to_string(a.normal) + "," + std::to_string(a.strong) + "," +
-           std::to_string(a.recover) + "," + std::to_string(a.normal_nodes) + "," +
-           std::to_string(a.strong_nodes) + ")";
+    out += " (" + std::to_string(a.normal.to_mask()) + "," + std::to_string(a.strong.to_mask()) +
+           "," + std::to_string(a.recover.to_mask()) + "," +
+           std::to_string(a.normal_nodes.to_mask()) + "," +
+           std::to_string(a.strong_nodes.to_mask()) + ")";
   return out;
 }
 

@@ -77,8 +77,8 @@ RandomGame random_game(std::mt19937& rng, int n, int max_edges, Eigen::Index dim
 
 // A quarter of the attacks jam every edge normally, so that large jams (the fast enumeration's
 // path for more than 16 edges down) are met.
-Action random_attack(std::mt19937& rng, const GameSpec& spec) {
-  Action a;
+MaskAction random_attack(std::mt19937& rng, const GameSpec& spec) {
+  MaskAction a;
   if (pick(rng, 0, 3) == 0) {
     a.normal = (Mask{1} << spec.graph.edge_count()) - 1;  // at most 20 edges
     return a;
@@ -100,7 +100,7 @@ TEST(FastRules, FastRulesMatchJamGameBitForBit) {
     const search::Tables rules(game, no_moves, g.snapshot.x.cols());
     const GameSpec& spec = *g.spec;
     for (int move = 0; move < 8; ++move) {
-      const Action attack = random_attack(rng, spec);
+      const MaskAction attack = random_attack(rng, spec);
       const MoveLinks links = MoveLinks::of(spec.link, attack);
       const Step t = pick(rng, 0, 2);
       const double spent_d = uniform(rng, 0.0, 3.0);

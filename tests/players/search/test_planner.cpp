@@ -70,9 +70,8 @@ TEST(PlannerSingleStage, DefenderRecoversTheEdgeThatJoinsMost) {
 TEST(PlannerSingleStage, DefenderNeverTriesAStronglyJammedEdge) {
   GameSetup g;
   g.defender = {2, 1, 1, 1};
-  Action attack;
-  attack.normal = 0b01;
-  attack.strong = 0b10;
+  Action attack = test::normal(0b01);
+  attack.strong = test::strong(0b10).strong;
   const Plan p = decide(make_snapshot(make_game(g), Role::defender, 0, kX0, 0, 0, attack));
   EXPECT_EQ(p.actions[0], test::recover(0b01));
 }
@@ -203,7 +202,7 @@ TEST(PlannerReuse, EveryActiveSetOfSixtyFourEdgesHasItsGroupIndex) {
   const auto spec = make_game(g, Graph(66, edges, std::vector<double>(64, 0.2)));
   const Snapshot s = make_snapshot(spec, Role::defender, 0, x, 0, 0, Action{});
   State next;
-  const StageOutcome rules = JamGame(s).stage(s.x, Action{}, 0, next);
+  const StageOutcome rules = JamGame(s).stage(s.x, MaskAction{}, 0, next);
   ASSERT_EQ(rules.active, ~Mask{0});
   ASSERT_NE(rules.c, 0.0);
   const Plan p = decide(s);
@@ -232,6 +231,28 @@ TEST(PlannerLimits, TheNodeLimitRefusesAnOversizedDecision) {
   EXPECT_LE(static_cast<double>(needed.created), tree_size_bound(s));
   tiny.node_limit = needed.created;
   EXPECT_EQ(RollingHorizonPlanner(tiny).plan(s, 1).nodes, needed.nodes);
+}
+
+TEST(PlannerMasks, APlannerPast64EdgesRefusesNamingTheApproximateMethods) {
+  auto spec = std::make_shared<GameSpec>();
+  std::vector<Edge> ring;
+  for (int i = 0; i < 70; ++i) ring.push_back({i, (i + 1) % 70});
+  spec->graph = Graph(70, ring, std::vector<double>(70, 0.25));
+  spec->link = LinkModel::binary(70);
+  for (auto& p : spec->players)
+    p = PlayerSpec{EnergyParams{2.0, 1.0}, DecisionSchedule::periodic(1, 0), 2};
+  Snapshot s;
+  s.x = State::Zero(70, 1);
+  s.spec = spec;
+  try {
+    (void)RollingHorizonPlanner().plan(s, 1);
+    ADD_FAILURE() << "planned past its masks";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("70 edges"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("{method: restricted}"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("{method: greedy}"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW((void)JamGame(s), std::invalid_argument);
 }
 
 }  // namespace

@@ -99,9 +99,9 @@ const std::vector<Case>& cases() {
 // What the decider may do at one step: disjoint jams on existing edges (expanded from existing
 // nodes in node mode) for the attacker; for the defender, recoveries of edges a boost brings up
 // against the attack of that step, and nothing else.
-void expect_legal(const GameSpec& g, Role who, const Action& a, const Action& attack,
+void expect_legal(const GameSpec& g, Role who, const MaskAction& a, const MaskAction& attack,
                   const std::string& where) {
-  const Mask edges = g.graph.all_edges();
+  const Mask edges = g.graph.all_edges_mask();
   if (who == Role::attacker) {
     EXPECT_EQ(a.recover, Mask{0}) << where;
     EXPECT_EQ(a.normal & a.strong, Mask{0}) << where;
@@ -159,7 +159,8 @@ TYPED_TEST(PlannerConformance, EveryActionIsLegalForTheDecider) {
     }
     for (std::size_t t = 0; t < p.actions.size(); ++t) {
       const Action& attack = s.who == Role::attacker ? p.actions[t] : p.expected_opponent[t];
-      expect_legal(*s.spec, s.who, p.actions[t], attack, c.where + ", step " + std::to_string(t));
+      expect_legal(*s.spec, s.who, to_mask_action(p.actions[t]), to_mask_action(attack),
+                   c.where + ", step " + std::to_string(t));
     }
   }
 }
@@ -222,7 +223,7 @@ double random_spent(std::mt19937& rng, const GameSpec& g, Role who, Step t) {
 }
 
 // In node mode the node masks decide a move (the edges follow from them).
-std::tuple<Mask, Mask, Mask, Mask> order_key(const Action& a) {
+std::tuple<Mask, Mask, Mask, Mask> order_key(const MaskAction& a) {
   return {a.strong_nodes, a.normal_nodes, a.strong, a.normal};
 }
 
@@ -238,13 +239,13 @@ TEST(JamGameConformance, AttackerMovesAscendFromTheEmptyMoveAndAreExactlyTheAffo
       const std::string where = "decision " + std::to_string(i) + ", t " + std::to_string(t);
       game.attacker_moves(t, spent, moves);
       ASSERT_FALSE(moves.empty()) << where;
-      EXPECT_EQ(moves.front().action, Action{}) << where;
+      EXPECT_EQ(moves.front().action, MaskAction{}) << where;
       for (std::size_t j = 1; j < moves.size(); ++j)
         EXPECT_LT(order_key(moves[j - 1].action), order_key(moves[j].action)) << where;
-      std::vector<Action> affordable;
+      std::vector<MaskAction> affordable;
       for (const AttackerMove& m : game.all_attacker_moves())
         if (game.affordable(Role::attacker, spent, t, m.cost)) affordable.push_back(m.action);
-      std::vector<Action> got;
+      std::vector<MaskAction> got;
       for (const AttackerMove& m : moves) {
         EXPECT_EQ(m.cost, game.attacker_cost(m.action)) << where;
         expect_legal(*s.spec, Role::attacker, m.action, m.action, where);
@@ -266,14 +267,14 @@ TEST(JamGameConformance, DefenderMovesAscendFromNothingAndAreAffordableRecoverie
     std::vector<Mask> moves;
     for (Step t = s.k; t <= game.window_end(); ++t) {
       const double spent = random_spent(rng, *s.spec, Role::defender, t);
-      const Action attack = random_attack(rng, *s.spec);
+      const MaskAction attack = to_mask_action(random_attack(rng, *s.spec));
       const std::string where = "decision " + std::to_string(i) + ", t " + std::to_string(t);
       game.defender_moves(t, spent, attack, moves);
       ASSERT_FALSE(moves.empty()) << where;
       EXPECT_EQ(moves.front(), Mask{0}) << where;
       for (std::size_t j = 1; j < moves.size(); ++j) EXPECT_LT(moves[j - 1], moves[j]) << where;
       for (const Mask m : moves) {
-        Action a;
+        MaskAction a;
         a.recover = m;
         expect_legal(*s.spec, Role::defender, a, attack, where);
         EXPECT_TRUE(game.affordable(Role::defender, spent, t, game.defender_cost(m))) << where;

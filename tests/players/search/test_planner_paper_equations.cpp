@@ -28,12 +28,12 @@ class PaperEquations {
  public:
   explicit PaperEquations(const Snapshot& s) : game_(s), s_(s) {}
 
-  Node child(const Node& n, const Action& a, Mask r) const {
+  Node child(const Node& n, const MaskAction& a, Mask r) const {
     Node c{State(), n.sa + game_.attacker_cost(a), n.sd + game_.defender_cost(r), n.t + 1};
     game_.stage(n.x, a, r, c.x);
     return c;
   }
-  double u(const Node& n, const Action& a, Mask r) const {
+  double u(const Node& n, const MaskAction& a, Mask r) const {
     State next;
     return game_.stage(n.x, a, r, next).attacker_payoff;
   }
@@ -43,7 +43,7 @@ class PaperEquations {
     return m;
   }
   // argmin / argmax of `value` over the defender's free moves against `a`, with its tie rules.
-  Mask defender_pick(const Node& n, const Action& a, const std::function<double(Mask)>& value,
+  Mask defender_pick(const Node& n, const MaskAction& a, const std::function<double(Mask)>& value,
                      bool minimise_attacker_value) const {
     std::vector<Mask> moves;
     game_.defender_moves(n.t, n.sd, a, moves);
@@ -52,7 +52,7 @@ class PaperEquations {
     return moves[choose(c, !minimise_attacker_value, game_.rich(Role::defender, n.t, n.sd))];
   }
   std::size_t attacker_pick(const Node& n, const std::vector<AttackerMove>& moves,
-                            const std::function<double(const Action&)>& value) const {
+                            const std::function<double(const MaskAction&)>& value) const {
     std::vector<Candidate> c;
     for (const AttackerMove& m : moves) c.push_back({value(m.action), m.count, m.cost});
     return choose(c, true, game_.rich(Role::attacker, n.t, n.sa));
@@ -61,7 +61,7 @@ class PaperEquations {
   // Step 3: D*_3(a) in argmax -U^A_3, then A*_3 in argmax U^A_3(D*_3). Returns U^A_3.
   double step3(const Node& n) const {
     const auto moves = attacks(n);
-    auto value = [&](const Action& a) {
+    auto value = [&](const MaskAction& a) {
       const Mask r = defender_pick(
           n, a, [&](Mask rr) { return u(n, a, rr); }, true);
       return u(n, a, r);
@@ -69,62 +69,63 @@ class PaperEquations {
     return value(moves[attacker_pick(n, moves, value)].action);
   }
   // Step 2 as the defender sees it (its horizon ends here): D'_2 myopic, A'_2 from -U^D_2.
-  Mask d2_prime(const Node& n, const Action& a) const {
+  Mask d2_prime(const Node& n, const MaskAction& a) const {
     return defender_pick(
         n, a, [&](Mask r) { return u(n, a, r); }, true);
   }
-  Action a2_prime(const Node& n) const {
+  MaskAction a2_prime(const Node& n) const {
     const auto moves = attacks(n);
-    return moves[attacker_pick(n, moves, [&](const Action& a) { return u(n, a, d2_prime(n, a)); })]
+    return moves[attacker_pick(n, moves,
+                               [&](const MaskAction& a) { return u(n, a, d2_prime(n, a)); })]
         .action;
   }
   // Step 2 for the attacker: A*_2 in argmax U^A_2(D'_2), U^A_2 running on to step 3.
-  std::pair<Action, double> a2_star(const Node& n) const {
+  std::pair<MaskAction, double> a2_star(const Node& n) const {
     const auto moves = attacks(n);
-    auto value = [&](const Action& a) {
+    auto value = [&](const MaskAction& a) {
       const Mask r = d2_prime(n, a);
       return u(n, a, r) + step3(child(n, a, r));
     };
-    const Action best = moves[attacker_pick(n, moves, value)].action;
+    const MaskAction best = moves[attacker_pick(n, moves, value)].action;
     return {best, value(best)};
   }
   // Step 1: D'_1(a) in argmax U^D_1(A'_2, D'_2), over the defender's two steps.
-  Mask d1_prime(const Node& n, const Action& a) const {
+  Mask d1_prime(const Node& n, const MaskAction& a) const {
     return defender_pick(
         n, a,
         [&](Mask r) {
           const Node c = child(n, a, r);
-          const Action a2 = a2_prime(c);
+          const MaskAction a2 = a2_prime(c);
           return u(n, a, r) + u(c, a2, d2_prime(c, a2));
         },
         true);
   }
   // (in0): A*_1 in argmax U^A(D'_1).
-  std::tuple<Action, Mask, double> attacker_decision() const {
+  std::tuple<MaskAction, Mask, double> attacker_decision() const {
     const Node root{s_.x, s_.spent[0], s_.spent[1], s_.k};
     const auto moves = attacks(root);
-    auto value = [&](const Action& a) {
+    auto value = [&](const MaskAction& a) {
       const Mask r = d1_prime(root, a);
       return u(root, a, r) + a2_star(child(root, a, r)).second;
     };
-    const Action best = moves[attacker_pick(root, moves, value)].action;
+    const MaskAction best = moves[attacker_pick(root, moves, value)].action;
     return {best, d1_prime(root, best), value(best)};
   }
   // (in1) for the defender deciding at k with the attacker's stage-k move seen.
   std::pair<Mask, double> defender_decision() const {
     const Node root{s_.x, s_.spent[0], s_.spent[1], s_.k};
-    const Action a = *s_.attacker_now;
+    const MaskAction a = to_mask_action(*s_.attacker_now);
     double value = 0.0;
     const Mask r = defender_pick(
         root, a,
         [&](Mask rr) {
           const Node c = child(root, a, rr);
-          const Action a2 = a2_prime(c);
+          const MaskAction a2 = a2_prime(c);
           return u(root, a, rr) + u(c, a2, d2_prime(c, a2));
         },
         true);
     const Node c = child(root, a, r);
-    const Action a2 = a2_prime(c);
+    const MaskAction a2 = a2_prime(c);
     value = u(root, a, r) + u(c, a2, d2_prime(c, a2));
     return {r, -value};
   }
@@ -156,9 +157,10 @@ Snapshot random_state(std::mt19937& rng, Role who) {
     const JamGame game(s);
     std::vector<AttackerMove> moves;
     game.attacker_moves(k, s.spent[0], moves);
-    s.attacker_now =
+    s.attacker_now = to_action(
         moves[static_cast<std::size_t>(test::pick(rng, 0, static_cast<int>(moves.size()) - 1))]
-            .action;
+            .action,
+        s.spec->graph.edge_count(), s.spec->graph.agents());
   }
   return s;
 }
@@ -173,8 +175,8 @@ TEST(PaperEquations, AttackerDecisionMatchesThePlannerOnRandomStates) {
     const Snapshot s = random_state(rng, Role::attacker);
     const auto [attack, reply, value] = PaperEquations(s).attacker_decision();
     const Plan p = RollingHorizonPlanner().plan(s, 1);
-    ASSERT_EQ(p.actions[0], attack) << "trial " << trial;
-    ASSERT_EQ(p.expected_opponent[0].recover, reply) << "trial " << trial;
+    ASSERT_EQ(to_mask_action(p.actions[0]), attack) << "trial " << trial;
+    ASSERT_EQ(p.expected_opponent[0].recover.to_mask(), reply) << "trial " << trial;
     ASSERT_TRUE(close(p.value, value)) << "trial " << trial << ": " << p.value << " vs " << value;
   }
 }
@@ -185,7 +187,7 @@ TEST(PaperEquations, DefenderDecisionMatchesThePlannerOnRandomStates) {
     const Snapshot s = random_state(rng, Role::defender);
     const auto [reply, value] = PaperEquations(s).defender_decision();
     const Plan p = RollingHorizonPlanner().plan(s, 1);
-    ASSERT_EQ(p.actions[0].recover, reply) << "trial " << trial;
+    ASSERT_EQ(p.actions[0].recover.to_mask(), reply) << "trial " << trial;
     ASSERT_TRUE(close(p.value, value)) << "trial " << trial << ": " << p.value << " vs " << value;
   }
 }
