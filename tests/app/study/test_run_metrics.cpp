@@ -377,7 +377,7 @@ TEST(RunSummary, StrongGapIsTheWindowsFirstStepWithoutEveryEdgeStronglyJammed) {
   const test::TraceRun run = test::run_in_memory(s);
   ASSERT_TRUE(run.summary.strong_gap.has_value());
   EXPECT_EQ(run.summary.strong_gap->k, 2);
-  EXPECT_EQ(run.summary.strong_gap->strong, Mask{1});
+  EXPECT_EQ(run.summary.strong_gap->strong.to_mask(), Mask{1});
   EXPECT_EQ(run.summary.window_length, 4);
   EXPECT_EQ(run.summary.window_spent_attacker, 14.0);
   const std::string trace = dir.file("strong-gap.trace.jsonl");
