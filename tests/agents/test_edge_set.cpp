@@ -18,7 +18,8 @@ TEST(EdgeSet, OrderEqualsTheIntegerOrderOfItsMaskUpTo64Bits) {
     const int size = 1 + static_cast<int>(rng() % 64);
     const Mask a = rng() & low_bits(size);
     const Mask b =
-        (trial % 3 == 0 ? a ^ bit(static_cast<int>(rng() % static_cast<Mask>(size))) : rng()) & low_bits(size);
+        (trial % 3 == 0 ? a ^ bit(static_cast<int>(rng() % static_cast<Mask>(size))) : rng()) &
+        low_bits(size);
     const EdgeSet x = EdgeSet::from_mask(a, size);
     const EdgeSet y = EdgeSet::from_mask(b, size);
     EXPECT_EQ(x < y, a < b) << a << " " << b;
