@@ -1,7 +1,7 @@
 # The swarm model (no kernel), and apart from it the kernel-bound processes.
 jamsim_library(jamsim_agents agents graph.cpp consensus.cpp link_model.cpp clustering.cpp
                connectivity.cpp random.cpp)
-target_link_libraries(jamsim_agents PUBLIC Eigen3::Eigen)
+target_link_libraries(jamsim_agents PUBLIC Eigen3::Eigen Boost::boost)
 
 # Generated networks, drawn states and gains from geometry (network.generate, docs/scenario.md).
 jamsim_library(jamsim_agents_generate agents/generate generate/generate_network.cpp

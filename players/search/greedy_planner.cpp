@@ -13,7 +13,7 @@ namespace {
 
 struct StageChoice {
   double value = 0.0;  // the attacker's payoff of the stage
-  Action attack;
+  MaskAction attack;
   Mask recover = 0;
 };
 
@@ -27,12 +27,12 @@ class OneStage {
   // max-min, so both deciders solve it alike.
   StageChoice solve(const State& x, double spent_a, double spent_d, Step t) {
     attacks_.clear();
-    const std::optional<Action> known_attack = game_.known_move(Role::attacker, t);
+    const std::optional<MaskAction> known_attack = game_.known_move(Role::attacker, t);
     if (known_attack)
       attacks_.push_back({*known_attack, 0, game_.attacker_cost(*known_attack)});
     else
       game_.attacker_moves(t, spent_a, attacks_);
-    const std::optional<Action> known_defence = game_.known_move(Role::defender, t);
+    const std::optional<MaskAction> known_defence = game_.known_move(Role::defender, t);
     std::vector<Candidate> values;
     std::vector<Mask> replies;
     for (const AttackerMove& a : attacks_) {
@@ -50,8 +50,8 @@ class OneStage {
 
  private:
   std::pair<Mask, double> defender_choice(const State& x, double spent_d, Step t,
-                                          const Action& attack,
-                                          const std::optional<Action>& known) {
+                                          const MaskAction& attack,
+                                          const std::optional<MaskAction>& known) {
     if (known) return {known->recover, payoff(x, attack, known->recover)};
     game_.defender_moves(t, spent_d, attack, moves_);
     std::vector<Candidate> values;
@@ -62,7 +62,7 @@ class OneStage {
     return {moves_[pick], values[pick].value};
   }
 
-  double payoff(const State& x, const Action& attack, Mask recover) {
+  double payoff(const State& x, const MaskAction& attack, Mask recover) {
     ++nodes_;
     return game_.stage(x, attack, recover, next_).attacker_payoff;
   }

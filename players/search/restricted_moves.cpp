@@ -76,7 +76,7 @@ bool in_small_cut(const Graph& graph, const std::vector<int>& degree, int e, int
   if (degree[static_cast<std::size_t>(edge.u)] <= most ||
       degree[static_cast<std::size_t>(edge.v)] <= most)
     return true;
-  return !graph.connected(graph.all_edges() & ~bit(e));
+  return !graph.connected(graph.all_edges_mask() & ~bit(e));
 }
 
 // The most units one move can jam within the key.

@@ -145,7 +145,7 @@ TEST(RestrictedPlanner, ListKeepsItsBudgetOfBestScoredMovesInTheExactOrder) {
     const auto list = restricted_attacker_moves(s, 5);
     ASSERT_NE(list, nullptr);
     ASSERT_EQ(list->size(), 5u) << "decision " << i;
-    EXPECT_EQ(list->front().action, Action{}) << "decision " << i << ": the empty move";
+    EXPECT_EQ(list->front().action, MaskAction{}) << "decision " << i << ": the empty move";
     // A sublist of the exact list, in its order: the tie rules' order is the exact planner's.
     std::size_t at = 0;
     for (const AttackerMove& mv : *list) {
@@ -217,7 +217,7 @@ TEST(RestrictedPlanner, SmallBudgetPlansOnlyListedAttacksAndAnyThreadCountAgrees
     const auto list = restricted_attacker_moves(s, 6);
     if (!list) continue;
     const bool listed = std::any_of(list->begin(), list->end(), [&](const AttackerMove& mv) {
-      return mv.action == p.actions[0];
+      return mv.action == to_mask_action(p.actions[0]);
     });
     EXPECT_TRUE(listed) << "case " << i << ": the first attack is not in the restricted list";
   }
