@@ -83,9 +83,9 @@ bool LinkModel::is_up(int edge, JamLevel level, bool boosted) const {
     return level == JamLevel::none || (level == JamLevel::normal && boosted);
   }
   if (physics_ == Physics::table)
-    return (table_[static_cast<std::size_t>(edge)] >>
-            (2 * static_cast<int>(level) + (boosted ? 1 : 0))) &
-           1U;
+    return ((table_[static_cast<std::size_t>(edge)] >>
+             (2 * static_cast<int>(level) + (boosted ? 1 : 0))) &
+            1) != 0;
   return sinr_of(edge, level, boosted) >= params_.threshold;
 }
 
