@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "agents/connectivity.hpp"
 #include "agents/generate/network_weights.hpp"
@@ -105,11 +106,9 @@ void print_summary(const RunCommand& cmd, const std::string& name, const RunSumm
   if (!cmd.series.empty() && cmd.series != "-") out << "series: " << cmd.series << "\n";
 }
 
-}  // namespace
-
-int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err) {
-  Scenario scenario;
-  Step steps = 0;
+// Loads the scenario and settles the step count: an exit status when either is refused.
+std::optional<int> load_for_run(const RunCommand& cmd, Scenario& scenario, Step& steps,
+                                std::ostream& err) {
   try {
     scenario = load_scenario(cmd.scenario, cmd.overrides);
     if (cmd.steps && *cmd.steps < 1) {
@@ -125,27 +124,25 @@ int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err) {
     err << cmd.scenario << ": " << e.what() << "\n";
     return exit_status(e);
   }
-  // Log messages go to the error stream handed in, so tests capture them like a terminal would.
+  return std::nullopt;
+}
+
+// Log messages go to the error stream handed in, so tests capture them like a terminal would.
+std::shared_ptr<spdlog::logger> run_logger(const RunCommand& cmd, std::ostream& err) {
   auto log = std::make_shared<spdlog::logger>(
       "jamsim", std::make_shared<spdlog::sinks::ostream_sink_mt>(err, /*force_flush=*/true));
   log->set_pattern("%v");
   log->set_level(cmd.verbosity < 0
                      ? spdlog::level::err
                      : (cmd.verbosity > 0 ? spdlog::level::debug : spdlog::level::info));
-  for (const std::string& w : scenario.warnings) log->warn("{}: warning: {}", cmd.scenario, w);
+  return log;
+}
 
-  std::unique_ptr<FileLineWriter> trace;
-  std::unique_ptr<FileLineWriter> series;
-  const std::string trace_path = cmd.trace.empty() ? scenario.name + ".trace.jsonl" : cmd.trace;
-  if (const std::string problem = same_file_problem(cmd, trace_path); !problem.empty()) {
-    err << problem << "\n";
-    return kExitBadInput;
-  }
-  // When a first decision may pass a planner limit, the files wait under temporary names until
-  // every first decision is made: one refused leaves nothing (docs/reliability.md).
-  const bool stage = first_decisions_may_be_refused(scenario, steps);
-  StagedFile staged_series(cmd.series, stage && !cmd.series.empty());
-  StagedFile staged_trace(trace_path, stage && !cmd.no_trace);
+// Opens the series, then the trace (at their staged names when staged); false, with nothing left
+// behind and the reason on `err`, when either cannot be opened.
+bool open_outputs(const RunCommand& cmd, const std::string& trace_path, StagedFile& staged_series,
+                  StagedFile& staged_trace, std::unique_ptr<FileLineWriter>& trace,
+                  std::unique_ptr<FileLineWriter>& series, std::ostream& err) {
   try {
     // The series first: if either cannot be opened, no trace file is left behind half-made.
     if (!cmd.series.empty()) series = std::make_unique<FileLineWriter>(staged_series.open_path());
@@ -163,35 +160,52 @@ int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err) {
     staged_series.discard();
     staged_trace.discard();
     err << e.what() << "\n";
-    return kExitBadInput;
+    return false;
   }
+  return true;
+}
 
+// What a run writes to: the writers and the staged files they write under.
+struct Outputs {
+  std::unique_ptr<FileLineWriter>& trace;
+  std::unique_ptr<FileLineWriter>& series;
+  StagedFile& staged_series;
+  StagedFile& staged_trace;
+};
+
+// Not an exit status: a first decision refused, with every output discarded (the caller reports
+// it as bad input, as if refused before the run).
+constexpr int kExitRefusedUnwritten = -1;
+
+// Runs the simulation into the outputs, renaming staged files into place once every first
+// decision is made (`renamed` false when that failed): the run's exit status.
+int simulate(const RunCommand& cmd, const Scenario& scenario, Step steps,
+             const std::shared_ptr<spdlog::logger>& log, Outputs out, RunSummary& summary,
+             bool& renamed, std::ostream& err) {
   RunOptions options;
   options.steps = steps;
   options.timings = cmd.timings;
   options.progress = cmd.verbosity >= 0;
   options.command = cmd.command_line;
   options.log = log;
-  bool renamed = true;
   auto keep_files = [&] {
-    renamed = staged_series.keep() && renamed;
-    renamed = staged_trace.keep() && renamed;
+    renamed = out.staged_series.keep() && renamed;
+    renamed = out.staged_trace.keep() && renamed;
   };
   options.on_first_decisions = keep_files;
-  RunSummary summary;
   int status = kExitOk;
   try {
-    summary = run_simulation(scenario, options, trace.get(), series.get());
+    summary = run_simulation(scenario, options, out.trace.get(), out.series.get());
     keep_files();
   } catch (const PlannerLimitError& e) {
-    if (staged_trace.staged() || staged_series.staged()) {
+    if (out.staged_trace.staged() || out.staged_series.staged()) {
       // Refused at a first decision: as if refused before the run, nothing is left.
-      trace.reset();
-      series.reset();
-      staged_series.discard();
-      staged_trace.discard();
+      out.trace.reset();
+      out.series.reset();
+      out.staged_series.discard();
+      out.staged_trace.discard();
       err << cmd.scenario << ": " << e.key() << ": " << e.what() << " (nothing written)\n";
-      return exit_status(ErrorKind::bad_input);
+      return kExitRefusedUnwritten;
     }
     err << cmd.scenario << ": " << e.key() << ": " << e.what() << "\n";
     status = exit_status(e);
@@ -204,6 +218,39 @@ int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err) {
     err << cmd.scenario << ": internal error: " << e.what() << "\n";
     status = kExitInternal;
   }
+  return status;
+}
+
+}  // namespace
+
+int run_command(const RunCommand& cmd, std::ostream& out, std::ostream& err) {
+  Scenario scenario;
+  Step steps = 0;
+  if (const std::optional<int> refused = load_for_run(cmd, scenario, steps, err)) return *refused;
+  const std::shared_ptr<spdlog::logger> log = run_logger(cmd, err);
+  for (const std::string& w : scenario.warnings) log->warn("{}: warning: {}", cmd.scenario, w);
+
+  std::unique_ptr<FileLineWriter> trace;
+  std::unique_ptr<FileLineWriter> series;
+  const std::string trace_path = cmd.trace.empty() ? scenario.name + ".trace.jsonl" : cmd.trace;
+  if (const std::string problem = same_file_problem(cmd, trace_path); !problem.empty()) {
+    err << problem << "\n";
+    return kExitBadInput;
+  }
+  // When a first decision may pass a planner limit, the files wait under temporary names until
+  // every first decision is made: one refused leaves nothing (docs/reliability.md).
+  const bool stage = first_decisions_may_be_refused(scenario, steps);
+  StagedFile staged_series(cmd.series, stage && !cmd.series.empty());
+  StagedFile staged_trace(trace_path, stage && !cmd.no_trace);
+  if (!open_outputs(cmd, trace_path, staged_series, staged_trace, trace, series, err))
+    return kExitBadInput;
+
+  RunSummary summary;
+  bool renamed = true;
+  const int status =
+      simulate(cmd, scenario, steps, log, Outputs{trace, series, staged_series, staged_trace},
+               summary, renamed, err);
+  if (status == kExitRefusedUnwritten) return exit_status(ErrorKind::bad_input);
   // A run whose trace or series could not be written has failed, whatever else it did.
   if (!close_outputs(trace.get(), series.get(), err)) return kExitInternal;
   if (!renamed) {

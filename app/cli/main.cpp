@@ -29,6 +29,155 @@ const CLI::Validator kFitsSixtyFourBits(
     },
     "INT64");
 
+constexpr const char* kSetHelp = "set a scenario key: KEY=VALUE, VALUE in YAML (repeatable)";
+
+// Each command's options as CLI11 fills them, and the subcommand that says it was chosen.
+struct RunCli {
+  jamsim::RunCommand cmd;
+  std::int64_t steps = 0;
+  bool quiet = false;
+  bool verbose = false;
+  std::vector<std::string> sets;
+  CLI::App* sub = nullptr;
+  CLI::Option* steps_opt = nullptr;
+};
+
+struct ValidateCli {
+  std::string path;
+  std::vector<std::string> sets;
+  CLI::App* sub = nullptr;
+};
+
+struct TraceCli {
+  jamsim::TraceCommand cmd;
+  jamsim::TraceDiffCommand diff;
+  std::int64_t from = 0;
+  std::int64_t to = 0;
+  std::string player;
+  CLI::App* sub = nullptr;
+  CLI::App* diff_sub = nullptr;
+  CLI::Option* player_opt = nullptr;
+  CLI::Option* from_opt = nullptr;
+  CLI::Option* to_opt = nullptr;
+};
+
+struct AnalyzeCli {
+  jamsim::AnalyzeCommand cmd;
+  std::vector<std::string> sets;
+  CLI::App* sub = nullptr;
+};
+
+struct SweepCli {
+  jamsim::SweepCommand cmd;
+  CLI::App* sub = nullptr;
+};
+
+struct ViewCli {
+  jamsim::ViewCommand cmd;
+  CLI::App* sub = nullptr;
+};
+
+void add_run(CLI::App& app, RunCli& c) {
+  auto* sub = app.add_subcommand("run", "run a scenario and write its trace");
+  sub->add_option("scenario", c.cmd.scenario, "scenario YAML file")->required();
+  sub->add_option("--trace", c.cmd.trace,
+                  "trace file (JSON Lines; default <name>.trace.jsonl, - for stdout)");
+  sub->add_flag("--no-trace", c.cmd.no_trace, "write no trace");
+  sub->add_option("--series", c.cmd.series, "CSV series file, one row per step");
+  c.steps_opt = sub->add_option("--steps", c.steps, "number of steps (overrides the scenario)")
+                    ->check(kFitsSixtyFourBits);
+  sub->add_flag("--timings", c.cmd.timings,
+                "record wall time of each decision (traces then differ)");
+  sub->add_flag("-q,--quiet", c.quiet, "print nothing but errors");
+  sub->add_flag("-v,--verbose", c.verbose, "print more");
+  sub->add_option("--set", c.sets, kSetHelp)->allow_extra_args(false);
+  c.sub = sub;
+}
+
+void add_validate(CLI::App& app, ValidateCli& c) {
+  c.sub = app.add_subcommand("validate", "check a scenario without running it");
+  c.sub->add_option("scenario", c.path, "scenario YAML file")->required();
+  c.sub->add_option("--set", c.sets, kSetHelp)->allow_extra_args(false);
+}
+
+void add_trace(CLI::App& app, TraceCli& c) {
+  auto* sub = app.add_subcommand("trace", "filter or summarise a trace");
+  // Not required() for CLI11: a required positional would take `diff` as the file's name.
+  sub->add_option("file", c.cmd.file, "trace file");
+  sub->add_option("--type", c.cmd.types, "event types to keep (repeatable)");
+  c.player_opt = sub->add_option("--player", c.player, "attacker or defender")
+                     ->check(CLI::IsMember({"attacker", "defender"}));
+  c.from_opt = sub->add_option("--from", c.from, "first step to keep")->check(kFitsSixtyFourBits);
+  c.to_opt = sub->add_option("--to", c.to, "last step to keep")->check(kFitsSixtyFourBits);
+  sub->add_flag("--summary", c.cmd.summary, "decision counts, energy, waste and clusters");
+  auto* diff = sub->add_subcommand(
+      "diff",
+      "the first record where two traces differ, and the decisions behind it (exit 0 "
+      "same, 1 different, 2 bad input; docs/trace.md, \"Comparing two traces\")");
+  diff->add_option("a", c.diff.a, "first trace")->required();
+  diff->add_option("b", c.diff.b, "second trace")->required();
+  diff->add_flag("--json", c.diff.json, "print a JSON document instead of the report");
+  sub->final_callback([&c, diff] {
+    if (!*diff && c.cmd.file.empty()) throw CLI::RequiredError("file");
+  });
+  c.sub = sub;
+  c.diff_sub = diff;
+}
+
+void add_analyze(CLI::App& app, AnalyzeCli& c) {
+  c.sub =
+      app.add_subcommand("analyze", "relate a scenario, and a run's trace, to the paper's theory");
+  c.sub->add_option("scenario", c.cmd.scenario, "scenario YAML file")->required();
+  c.sub->add_option("--trace", c.cmd.trace, "trace of a run of this scenario (JSON Lines)");
+  c.sub->add_flag("--json", c.cmd.json, "print a JSON document instead of the report");
+  c.sub->add_option("--set", c.sets, kSetHelp)->allow_extra_args(false);
+}
+
+void add_sweep(CLI::App& app, SweepCli& c) {
+  auto* sub = app.add_subcommand(
+      "sweep", "run a study: a scenario over grids of keys, with replications (docs/studies.md)");
+  jamsim::SweepCommand& s = c.cmd;
+  sub->add_option("study", s.study, "study YAML file")->required();
+  sub->add_option("--out", s.out,
+                  "results file (CSV; default <name>.results.csv), its manifest <out>.json");
+  sub->add_flag("--list", s.list, "print the runs (id, point, replication, seed)");
+  sub->add_option("-j,--jobs", s.jobs, "runs at once (default: the number of cores)")
+      ->check(CLI::Range(1u, 4096u));
+  sub->add_flag("--resume", s.resume, "run only the runs the results file lacks");
+  sub->add_option("--runs", s.runs, "run these ids only: 3,5-9");
+  sub->add_option("--shard", s.shard, "run the ids = I-1 mod N only: I/N");
+  sub->add_option("--merge", s.merge, "merge these shards' results files")->expected(1, -1);
+  sub->add_option("--traces", s.traces, "write each run's trace as DIR/<run>.trace.jsonl");
+  sub->add_option("--scenarios", s.scenarios,
+                  "write each run's resolved scenario as DIR/<run>.yaml");
+  sub->add_flag("--timings", s.timings, "a wall_seconds column (rows then differ)");
+  sub->add_flag("-q,--quiet", s.quiet, "no progress line and no summary");
+  c.sub = sub;
+}
+
+void add_view(CLI::App& app, ViewCli& c) {
+  c.sub = app.add_subcommand(
+      "view", "write a trace as one self-contained HTML page to explore (docs/viewer.md)");
+  c.sub->add_option("trace", c.cmd.trace, "trace file (JSON Lines)")->required();
+  c.sub->add_option("--out", c.cmd.out, "the page (default: the trace's name with .html)");
+  c.sub->add_option("--scenario", c.cmd.scenario,
+                    "the trace's scenario file, shown in the page (checked by its sha1)");
+}
+
+// A bad --set is refused (InputError: status 2) before any command reads or writes a file.
+std::vector<jamsim::Override> overrides(const std::vector<std::string>& sets) {
+  std::vector<jamsim::Override> out;
+  for (const std::string& s : sets) out.push_back(jamsim::parse_set_argument(s));
+  return out;
+}
+
+// Whatever a command printed must have reached standard output: a failed write is no success.
+int printed(int status) {
+  if (std::cout.flush()) return status;
+  std::cerr << "jamsim: standard output: cannot write\n";
+  return jamsim::kExitInternal;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -38,101 +187,21 @@ int main(int argc, char** argv) {
   CLI::App app{"jamsim: a discrete-event co-simulator of a jammed wireless swarm"};
   app.set_version_flag("--version", jamsim::kVersion);
   app.require_subcommand(1);
-
-  jamsim::RunCommand run;
-  run.command_line = command_line;
-  std::int64_t steps = 0;
-  bool quiet = false;
-  bool verbose = false;
-  auto* run_cmd = app.add_subcommand("run", "run a scenario and write its trace");
-  run_cmd->add_option("scenario", run.scenario, "scenario YAML file")->required();
-  run_cmd->add_option("--trace", run.trace,
-                      "trace file (JSON Lines; default <name>.trace.jsonl, - for stdout)");
-  run_cmd->add_flag("--no-trace", run.no_trace, "write no trace");
-  run_cmd->add_option("--series", run.series, "CSV series file, one row per step");
-  auto* steps_opt =
-      run_cmd->add_option("--steps", steps, "number of steps (overrides the scenario)")
-          ->check(kFitsSixtyFourBits);
-  run_cmd->add_flag("--timings", run.timings,
-                    "record wall time of each decision (traces then differ)");
-  run_cmd->add_flag("-q,--quiet", quiet, "print nothing but errors");
-  run_cmd->add_flag("-v,--verbose", verbose, "print more");
-  const char* set_help = "set a scenario key: KEY=VALUE, VALUE in YAML (repeatable)";
-  std::vector<std::string> run_sets;
-  run_cmd->add_option("--set", run_sets, set_help)->allow_extra_args(false);
-
-  std::string validate_path;
-  std::vector<std::string> validate_sets;
-  auto* validate_cmd = app.add_subcommand("validate", "check a scenario without running it");
-  validate_cmd->add_option("scenario", validate_path, "scenario YAML file")->required();
-  validate_cmd->add_option("--set", validate_sets, set_help)->allow_extra_args(false);
-
-  jamsim::TraceCommand trace;
-  std::int64_t from = 0;
-  std::int64_t to = 0;
-  std::string player;
-  auto* trace_cmd = app.add_subcommand("trace", "filter or summarise a trace");
-  // Not required() for CLI11: a required positional would take `diff` as the file's name.
-  trace_cmd->add_option("file", trace.file, "trace file");
-  trace_cmd->add_option("--type", trace.types, "event types to keep (repeatable)");
-  auto* player_opt = trace_cmd->add_option("--player", player, "attacker or defender")
-                         ->check(CLI::IsMember({"attacker", "defender"}));
-  auto* from_opt =
-      trace_cmd->add_option("--from", from, "first step to keep")->check(kFitsSixtyFourBits);
-  auto* to_opt = trace_cmd->add_option("--to", to, "last step to keep")->check(kFitsSixtyFourBits);
-  trace_cmd->add_flag("--summary", trace.summary, "decision counts, energy, waste and clusters");
-  jamsim::TraceDiffCommand trace_diff;
-  auto* diff_cmd = trace_cmd->add_subcommand(
-      "diff",
-      "the first record where two traces differ, and the decisions behind it (exit 0 "
-      "same, 1 different, 2 bad input; docs/trace.md, \"Comparing two traces\")");
-  diff_cmd->add_option("a", trace_diff.a, "first trace")->required();
-  diff_cmd->add_option("b", trace_diff.b, "second trace")->required();
-  diff_cmd->add_flag("--json", trace_diff.json, "print a JSON document instead of the report");
-  trace_cmd->final_callback([&] {
-    if (!*diff_cmd && trace.file.empty()) throw CLI::RequiredError("file");
-  });
-
-  jamsim::AnalyzeCommand analyze;
-  auto* analyze_cmd =
-      app.add_subcommand("analyze", "relate a scenario, and a run's trace, to the paper's theory");
-  analyze_cmd->add_option("scenario", analyze.scenario, "scenario YAML file")->required();
-  analyze_cmd->add_option("--trace", analyze.trace, "trace of a run of this scenario (JSON Lines)");
-  analyze_cmd->add_flag("--json", analyze.json, "print a JSON document instead of the report");
-  std::vector<std::string> analyze_sets;
-  analyze_cmd->add_option("--set", analyze_sets, set_help)->allow_extra_args(false);
-
-  jamsim::SweepCommand sweep;
-  sweep.command_line = command_line;
-  sweep.version = jamsim::kVersion;
-  auto* sweep_cmd = app.add_subcommand(
-      "sweep", "run a study: a scenario over grids of keys, with replications (docs/studies.md)");
-  sweep_cmd->add_option("study", sweep.study, "study YAML file")->required();
-  sweep_cmd->add_option("--out", sweep.out,
-                        "results file (CSV; default <name>.results.csv), its manifest <out>.json");
-  sweep_cmd->add_flag("--list", sweep.list, "print the runs (id, point, replication, seed)");
-  sweep_cmd->add_option("-j,--jobs", sweep.jobs, "runs at once (default: the number of cores)")
-      ->check(CLI::Range(1u, 4096u));
-  sweep_cmd->add_flag("--resume", sweep.resume, "run only the runs the results file lacks");
-  sweep_cmd->add_option("--runs", sweep.runs, "run these ids only: 3,5-9");
-  sweep_cmd->add_option("--shard", sweep.shard, "run the ids = I-1 mod N only: I/N");
-  sweep_cmd->add_option("--merge", sweep.merge, "merge these shards' results files")
-      ->expected(1, -1);
-  sweep_cmd->add_option("--traces", sweep.traces,
-                        "write each run's trace as DIR/<run>.trace.jsonl");
-  sweep_cmd->add_option("--scenarios", sweep.scenarios,
-                        "write each run's resolved scenario as DIR/<run>.yaml");
-  sweep_cmd->add_flag("--timings", sweep.timings, "a wall_seconds column (rows then differ)");
-  sweep_cmd->add_flag("-q,--quiet", sweep.quiet, "no progress line and no summary");
-
-  jamsim::ViewCommand view;
-  auto* view_cmd = app.add_subcommand(
-      "view", "write a trace as one self-contained HTML page to explore (docs/viewer.md)");
-  view_cmd->add_option("trace", view.trace, "trace file (JSON Lines)")->required();
-  view_cmd->add_option("--out", view.out, "the page (default: the trace's name with .html)");
-  view_cmd->add_option("--scenario", view.scenario,
-                       "the trace's scenario file, shown in the page (checked by its sha1)");
-
+  RunCli run;
+  run.cmd.command_line = command_line;
+  ValidateCli validate;
+  TraceCli trace;
+  AnalyzeCli analyze;
+  SweepCli sweep;
+  sweep.cmd.command_line = command_line;
+  sweep.cmd.version = jamsim::kVersion;
+  ViewCli view;
+  add_run(app, run);
+  add_validate(app, validate);
+  add_trace(app, trace);
+  add_analyze(app, analyze);
+  add_sweep(app, sweep);
+  add_view(app, view);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -140,40 +209,29 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : jamsim::kExitBadInput;
   }
 
-  // Whatever a command printed must have reached standard output: a failed write is no success.
-  const auto printed = [](int status) {
-    if (std::cout.flush()) return status;
-    std::cerr << "jamsim: standard output: cannot write\n";
-    return jamsim::kExitInternal;
-  };
-  // A bad --set is refused (InputError: status 2) before any command reads or writes a file.
-  const auto overrides = [](const std::vector<std::string>& sets) {
-    std::vector<jamsim::Override> out;
-    for (const std::string& s : sets) out.push_back(jamsim::parse_set_argument(s));
-    return out;
-  };
   try {
-    if (*run_cmd) {
-      run.overrides = overrides(run_sets);
-      if (*steps_opt) run.steps = steps;
-      run.verbosity = quiet ? -1 : (verbose ? 1 : 0);
-      return printed(jamsim::run_command(run, std::cout, std::cerr));
+    if (*run.sub) {
+      run.cmd.overrides = overrides(run.sets);
+      if (*run.steps_opt) run.cmd.steps = run.steps;
+      run.cmd.verbosity = run.quiet ? -1 : (run.verbose ? 1 : 0);
+      return printed(jamsim::run_command(run.cmd, std::cout, std::cerr));
     }
-    if (*validate_cmd)
+    if (*validate.sub)
       return printed(
-          jamsim::validate_command(validate_path, overrides(validate_sets), std::cout, std::cerr));
-    if (*diff_cmd) return printed(jamsim::trace_diff_command(trace_diff, std::cout, std::cerr));
-    if (*trace_cmd) {
-      if (*player_opt) trace.player = player;
-      if (*from_opt) trace.from = from;
-      if (*to_opt) trace.to = to;
-      return printed(jamsim::trace_command(trace, std::cout, std::cerr));
+          jamsim::validate_command(validate.path, overrides(validate.sets), std::cout, std::cerr));
+    if (*trace.diff_sub)
+      return printed(jamsim::trace_diff_command(trace.diff, std::cout, std::cerr));
+    if (*trace.sub) {
+      if (*trace.player_opt) trace.cmd.player = trace.player;
+      if (*trace.from_opt) trace.cmd.from = trace.from;
+      if (*trace.to_opt) trace.cmd.to = trace.to;
+      return printed(jamsim::trace_command(trace.cmd, std::cout, std::cerr));
     }
-    if (*view_cmd) return printed(jamsim::view_command(view, std::cout, std::cerr));
-    if (*sweep_cmd) return printed(jamsim::sweep_command(sweep, std::cout, std::cerr));
-    if (*analyze_cmd) {
-      analyze.overrides = overrides(analyze_sets);
-      return printed(jamsim::analyze_command(analyze, std::cout, std::cerr));
+    if (*view.sub) return printed(jamsim::view_command(view.cmd, std::cout, std::cerr));
+    if (*sweep.sub) return printed(jamsim::sweep_command(sweep.cmd, std::cout, std::cerr));
+    if (*analyze.sub) {
+      analyze.cmd.overrides = overrides(analyze.sets);
+      return printed(jamsim::analyze_command(analyze.cmd, std::cout, std::cerr));
     }
   } catch (const jamsim::Error& e) {
     // An error a command did not report itself still gets the status its kind maps to.
