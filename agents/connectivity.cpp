@@ -136,53 +136,53 @@ int node_connectivity(const Graph& graph) {
   return best;
 }
 
-std::optional<std::vector<int>> edge_theta(const Graph& graph, int max_agents) {
-  const int n = graph.agents();
-  const int m = graph.edge_count();
-  if (n > std::min(max_agents, kMaxThetaAgents)) return std::nullopt;
-  const std::vector<Mask> adj = adjacency(graph);
-  const std::size_t subsets = std::size_t{1} << n;
+namespace {
 
-  // The components left by removing E' partition V, and removing exactly the edges between the
-  // parts leaves at least as many; so Theta_i is the most parts of a partition with at most i
-  // edges between parts. cut[p] = the fewest crossing edges of a partition into p parts. Parts
-  // may be taken connected: splitting a disconnected part adds parts at no cost, and merging two
-  // adjacent connected parts undoes one part at no extra cost. This is the pruning: only
-  // connected first parts are enumerated, and the first part always holds the lowest agent, so
-  // each partition is met once.
-  std::vector<std::uint8_t> inside(subsets, 0);  // edges with both ends in the subset
-  std::vector<bool> connected(subsets, false);
+constexpr std::uint8_t kNoPartition =
+    std::numeric_limits<std::uint8_t>::max();  // n <= 16: m <= 120 < 255
+
+// Per vertex subset s: the edges with both ends in s, and whether s induces a connected graph.
+struct SubsetTables {
+  std::vector<std::uint8_t> inside;
+  std::vector<bool> connected;
+};
+
+SubsetTables subset_tables(const std::vector<Mask>& adj, std::size_t subsets) {
+  SubsetTables t{std::vector<std::uint8_t>(subsets, 0), std::vector<bool>(subsets, false)};
   for (std::size_t s = 1; s < subsets; ++s) {
     const auto low = static_cast<int>(std::countr_zero(s));
     const Mask rest = static_cast<Mask>(s) & ~bit(low);
-    inside[s] = static_cast<std::uint8_t>(inside[rest] +
-                                          popcount(adj[static_cast<std::size_t>(low)] & rest));
-    connected[s] = induced_components(adj, static_cast<Mask>(s)) == 1;
+    t.inside[s] = static_cast<std::uint8_t>(t.inside[rest] +
+                                            popcount(adj[static_cast<std::size_t>(low)] & rest));
+    t.connected[s] = induced_components(adj, static_cast<Mask>(s)) == 1;
   }
+  return t;
+}
 
-  constexpr std::uint8_t kNone =
-      std::numeric_limits<std::uint8_t>::max();  // n <= 16: m <= 120 < 255
+// best[s * (n + 1) + p]: the fewest edges between parts over partitions of s into p connected
+// parts (kNoPartition where there is none). The first part always holds the lowest agent of s, so
+// each partition is met once.
+std::vector<std::uint8_t> partition_cuts(const SubsetTables& t, int n, std::size_t subsets) {
   const auto width = static_cast<std::size_t>(n + 1);
-  // best[s * width + p]: fewest edges between parts over partitions of s into p connected parts.
-  std::vector<std::uint8_t> best(subsets * width, kNone);
+  std::vector<std::uint8_t> best(subsets * width, kNoPartition);
   for (std::size_t s = 1; s < subsets; ++s) {
     const Mask set = static_cast<Mask>(s);
     const Mask low = set & (~set + 1);
     const Mask rest = set & ~low;
+    std::uint8_t* row = &best[s * width];
     for (Mask sub = rest;; sub = (sub - 1) & rest) {
       const Mask first = sub | low;
-      if (connected[first]) {
+      if (t.connected[first]) {
         const Mask others = set & ~first;
-        std::uint8_t* row = &best[s * width];
         if (others == 0) {
           row[1] = 0;
         } else {
           const std::uint8_t* sub_row = &best[others * width];
           const auto between =
-              static_cast<std::uint8_t>(inside[s] - inside[first] - inside[others]);
+              static_cast<std::uint8_t>(t.inside[s] - t.inside[first] - t.inside[others]);
           const int most = popcount(others);
           for (int p = 1; p <= most; ++p) {
-            if (sub_row[p] == kNone) continue;
+            if (sub_row[p] == kNoPartition) continue;
             const auto c = static_cast<std::uint8_t>(sub_row[p] + between);
             if (c < row[p + 1]) row[p + 1] = c;
           }
@@ -191,13 +191,30 @@ std::optional<std::vector<int>> edge_theta(const Graph& graph, int max_agents) {
       if (sub == 0) break;
     }
   }
+  return best;
+}
 
-  const std::uint8_t* full = &best[(subsets - 1) * width];
+}  // namespace
+
+std::optional<std::vector<int>> edge_theta(const Graph& graph, int max_agents) {
+  const int n = graph.agents();
+  const int m = graph.edge_count();
+  if (n > std::min(max_agents, kMaxThetaAgents)) return std::nullopt;
+  const std::size_t subsets = std::size_t{1} << n;
+
+  // The components left by removing E' partition V, and removing exactly the edges between the
+  // parts leaves at least as many; so Theta_i is the most parts of a partition with at most i
+  // edges between parts. Parts may be taken connected: splitting a disconnected part adds parts
+  // at no cost, and merging two adjacent connected parts undoes one part at no extra cost. This
+  // is the pruning: only connected first parts are enumerated.
+  const std::vector<std::uint8_t> best =
+      partition_cuts(subset_tables(adjacency(graph), subsets), n, subsets);
+  const std::uint8_t* full = &best[(subsets - 1) * static_cast<std::size_t>(n + 1)];
   std::vector<int> theta(static_cast<std::size_t>(m), 0);
   for (int i = 1; i <= m; ++i) {
     int parts = 0;
     for (int p = n; p >= 1; --p)
-      if (full[p] != kNone && full[p] <= i) {
+      if (full[p] != kNoPartition && full[p] <= i) {
         parts = p;
         break;
       }

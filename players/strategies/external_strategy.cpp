@@ -201,9 +201,66 @@ std::string decide_message(const Snapshot& s, int steps) {
   return j.dump();
 }
 
-std::optional<Plan> parse_plan_reply(const std::string& line, const Snapshot& s, int steps,
-                                     const std::string& peer) {
-  const ReplyReader r(peer);
+namespace {
+
+// The reply's keys for the deciding side: jamming keys only for the attacker (node keys in node
+// mode), recover only for the defender.
+void check_action_keys(const ReplyReader& r, const Json& a, const std::string& path, bool attacker,
+                       bool node_mode) {
+  if (!a.is_object()) r.fail(path, "expected an action object, got " + describe(a));
+  if (node_mode && (a.contains("normal") || a.contains("strong")))
+    r.fail(path + (a.contains("normal") ? ".normal" : ".strong"),
+           "in node mode the attacker names nodes: use normal_nodes and strong_nodes");
+  if (!attacker && (a.contains("normal") || a.contains("strong") || a.contains("normal_nodes") ||
+                    a.contains("strong_nodes")))
+    r.fail(path, "jamming is an attacker action; a defender action takes recover");
+  if (attacker && a.contains("recover"))
+    r.fail(path + ".recover",
+           "recover is a defender action; an attacker action takes " +
+               std::string(node_mode ? "normal_nodes and strong_nodes" : "normal and strong"));
+  if (node_mode)
+    r.only_keys(a, path, {"k", "normal_nodes", "strong_nodes"});
+  else if (attacker)
+    r.only_keys(a, path, {"k", "normal", "strong"});
+  else
+    r.only_keys(a, path, {"k", "recover"});
+}
+
+// Action `i` of a plan made at s.k, for step t: its sets, the node attack's edges in node mode.
+Action read_plan_action(const ReplyReader& r, const Json& a, const std::string& path,
+                        const Snapshot& s, Step t, std::size_t i) {
+  const GameSpec& g = s.game();
+  const bool attacker = s.who == Role::attacker;
+  const bool node_mode = attacker && g.mode == AttackMode::node;
+  check_action_keys(r, a, path, attacker, node_mode);
+  if (const auto kk = a.find("k"); kk != a.end()) {
+    const std::int64_t at = r.integer(*kk, path + ".k");
+    if (at != t)
+      r.fail(path + ".k", "expected " + std::to_string(t) + " (action " + std::to_string(i) +
+                              " of a plan made at step " + std::to_string(s.k) + "), got " +
+                              std::to_string(at));
+  }
+  auto set = [&](const char* key, int count, const char* what) -> EdgeSet {
+    const auto it = a.find(key);
+    return it == a.end() ? EdgeSet(count) : r.index_set(*it, path + "." + key, count, what);
+  };
+  Action act;
+  if (!attacker) {
+    act.recover = set("recover", g.graph.edge_count(), "edge");
+    return act;
+  }
+  const int count = node_mode ? g.graph.agents() : g.graph.edge_count();
+  const char* what = node_mode ? "node" : "edge";
+  const EdgeSet normal = set(node_mode ? "normal_nodes" : "normal", count, what);
+  const EdgeSet strong = set(node_mode ? "strong_nodes" : "strong", count, what);
+  if (node_mode) return g.node_attack(normal, strong);
+  act.normal = normal;
+  act.strong = strong;
+  return act;
+}
+
+// The reply's envelope: its JSON, an error the peer reported, its type and its keys.
+Json read_plan_envelope(const ReplyReader& r, const std::string& line, const std::string& peer) {
   Json j;
   try {
     j = Json::parse(line);
@@ -225,6 +282,15 @@ std::optional<Plan> parse_plan_reply(const std::string& line, const Snapshot& s,
   if (type != "plan")
     r.fail("plan.type", "expected \"plan\" (the reply to decide), got " + describe(type));
   r.only_keys(j, "plan", {"type", "k", "actions"});
+  return j;
+}
+
+}  // namespace
+
+std::optional<Plan> parse_plan_reply(const std::string& line, const Snapshot& s, int steps,
+                                     const std::string& peer) {
+  const ReplyReader r(peer);
+  const Json j = read_plan_envelope(r, line, peer);
   const std::int64_t k = r.integer(r.require(j, "plan", "k"), "plan.k");
   // A plan for an earlier decision arrived after that decision timed out: the stream is still
   // in step, the plan is just late.
@@ -240,64 +306,14 @@ std::optional<Plan> parse_plan_reply(const std::string& line, const Snapshot& s,
                                " actions (one per committed step " + std::to_string(s.k) + ".." +
                                std::to_string(s.k + steps - 1) + "), got " +
                                std::to_string(actions.size()));
-
   const GameSpec& g = s.game();
-  const bool attacker = s.who == Role::attacker;
-  const bool node_mode = attacker && g.mode == AttackMode::node;
-  const int m = g.graph.edge_count();
-  const int n = g.graph.agents();
   double spent = s.spent[static_cast<std::size_t>(index(s.who))];
   Plan plan;
   plan.actions.reserve(actions.size());
   for (std::size_t i = 0; i < actions.size(); ++i) {
     const std::string path = "plan.actions[" + std::to_string(i) + "]";
     const Step t = s.k + static_cast<Step>(i);
-    const Json& a = actions[i];
-    if (!a.is_object()) r.fail(path, "expected an action object, got " + describe(a));
-    if (node_mode && (a.contains("normal") || a.contains("strong")))
-      r.fail(path + (a.contains("normal") ? ".normal" : ".strong"),
-             "in node mode the attacker names nodes: use normal_nodes and strong_nodes");
-    if (!attacker && (a.contains("normal") || a.contains("strong") || a.contains("normal_nodes") ||
-                      a.contains("strong_nodes")))
-      r.fail(path, "jamming is an attacker action; a defender action takes recover");
-    if (attacker && a.contains("recover"))
-      r.fail(path + ".recover",
-             "recover is a defender action; an attacker action takes " +
-                 std::string(node_mode ? "normal_nodes and strong_nodes" : "normal and strong"));
-    if (node_mode)
-      r.only_keys(a, path, {"k", "normal_nodes", "strong_nodes"});
-    else if (attacker)
-      r.only_keys(a, path, {"k", "normal", "strong"});
-    else
-      r.only_keys(a, path, {"k", "recover"});
-    if (const auto kk = a.find("k"); kk != a.end()) {
-      const std::int64_t at = r.integer(*kk, path + ".k");
-      if (at != t)
-        r.fail(path + ".k", "expected " + std::to_string(t) + " (action " + std::to_string(i) +
-                                " of a plan made at step " + std::to_string(s.k) + "), got " +
-                                std::to_string(at));
-    }
-    auto set = [&](const char* key, int count, const char* what) -> EdgeSet {
-      const auto it = a.find(key);
-      return it == a.end() ? EdgeSet(count) : r.index_set(*it, path + "." + key, count, what);
-    };
-    Action act;
-    if (attacker) {
-      const char* nk = node_mode ? "normal_nodes" : "normal";
-      const char* sk = node_mode ? "strong_nodes" : "strong";
-      const int count = node_mode ? n : m;
-      const char* what = node_mode ? "node" : "edge";
-      const EdgeSet normal = set(nk, count, what);
-      const EdgeSet strong = set(sk, count, what);
-      if (node_mode) {
-        act = g.node_attack(normal, strong);
-      } else {
-        act.normal = normal;
-        act.strong = strong;
-      }
-    } else {
-      act.recover = set("recover", m, "edge");
-    }
+    const Action act = read_plan_action(r, actions[i], path, s, t, i);
     if (const auto problem = check_action(g, s.who, act, spent, t))
       fail_action(r, path, *problem, s.who, t);
     spent += g.cost(s.who, act);
