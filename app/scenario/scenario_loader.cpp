@@ -145,6 +145,11 @@ void ScenarioParser::parse_network(const Val& v) {
   else
     spec_.link = LinkModel::binary(m());
 
+  parse_swarm_dynamics(net);
+}
+
+// network.dynamics and, for an external swarm, its peer's keys (none of them otherwise).
+void ScenarioParser::parse_swarm_dynamics(const Fields& net) {
   if (const auto dyn = net.get("dynamics"))
     if (r_.word(*dyn, {"consensus", "external"}) == "external")
       out_.dynamics = Scenario::Dynamics::external;

@@ -75,6 +75,7 @@ class ScenarioParser {
   // scenario_loader.cpp: the document, the network's keys, players and external peers.
   Val load_root();
   void parse_network(const Val& v);
+  void parse_swarm_dynamics(const Fields& net);
   ExternalPeerConfig parse_peer(const Fields& f, bool may_fall_back);
   void parse_utility(const Val& v);
   PlayerConfig parse_player(Role role, const Val& v);

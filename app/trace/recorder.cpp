@@ -148,7 +148,6 @@ void Recorder::start(Kernel& kernel) {
 }
 
 void Recorder::handle(const Event& event, Kernel& kernel) {
-  const AttackMode mode = scenario_.game->mode;
   dispatch<JamChanged, RecoveryChanged, DecisionMade, ActionTaken, LinksSettled, SwarmUpdated,
            PeerEvent, MeasureDue>(event, [&](const auto& p) {
     using T = std::decay_t<decltype(p)>;
@@ -169,38 +168,7 @@ void Recorder::handle(const Event& event, Kernel& kernel) {
       j["power"] = p.power;
       write(j.dump());
     } else if constexpr (std::is_same_v<T, DecisionMade>) {
-      ++summary_.decisions[static_cast<std::size_t>(index(p.who))];
-      if (p.has_value) summary_.nodes[static_cast<std::size_t>(index(p.who))] += p.nodes;
-      Json j;
-      j["type"] = "decision";
-      j["k"] = p.k;
-      j["player"] = to_string(p.who);
-      j["strategy"] = p.strategy;
-      j["window"] = {p.k, p.window_end};
-      j["commit"] = {p.k, p.commit_end};
-      Json plan = Json::array();
-      for (std::size_t i = 0; i < p.plan.size(); ++i)
-        plan.push_back(action_json(p.who, p.k + static_cast<Step>(i), p.plan[i], mode));
-      j["plan"] = plan;
-      if (!p.expected_opponent.empty()) {
-        Json expected = Json::array();
-        for (std::size_t i = 0; i < p.expected_opponent.size(); ++i)
-          expected.push_back(action_json(opponent(p.who), p.k + static_cast<Step>(i),
-                                         p.expected_opponent[i], mode));
-        j["expected"] = expected;
-      }
-      if (p.has_value) {
-        j["value"] = p.value;
-        j["nodes"] = p.nodes;
-        // Only an approximate planner says so: exact traces stay as they were.
-        const PlannerOptions& planner = scenario_.player(p.who).planner;
-        if (planner.method != PlannerMethod::exact && p.strategy == "rolling-horizon") {
-          j["method"] = to_string(planner.method);
-          if (planner.method == PlannerMethod::restricted) j["moves"] = planner.moves;
-        }
-      }
-      if (p.elapsed_ms >= 0.0) j["elapsed_ms"] = p.elapsed_ms;
-      write(j.dump());
+      write_decision(p);
     } else if constexpr (std::is_same_v<T, ActionTaken>) {
       const auto i = static_cast<std::size_t>(index(p.who));
       (p.who == Role::attacker ? current_.attack : current_.defence) = p.action;
@@ -215,25 +183,64 @@ void Recorder::handle(const Event& event, Kernel& kernel) {
       current_.c = p.c;
       current_.components = p.components;
     } else if constexpr (std::is_same_v<T, PeerEvent>) {
-      Json j;
-      j["type"] = "peer";
-      j["k"] = event.key.step;
-      j["peer"] = p.peer;
-      j["event"] = to_string(p.kind);
-      if (p.kind == PeerEvent::Kind::joined) {
-        j["name"] = p.name;
-        j["endpoint"] = p.endpoint;
-        if (p.token) j["token"] = true;  // that the peer proved a token, never the token
-      } else {
-        j["fallback"] = to_string(p.fallback);
-        j["reason"] = p.reason;
-      }
-      write(j.dump());
+      write_peer(event.key.step, p);
     } else if constexpr (std::is_same_v<T, MeasureDue>) {
       write_step(event.key.step);
       kernel.send(id_, id_, event.key.step + 1, Phase::measure, MeasureDue{});
     }
   });
+}
+
+void Recorder::write_decision(const DecisionMade& p) {
+  ++summary_.decisions[static_cast<std::size_t>(index(p.who))];
+  if (p.has_value) summary_.nodes[static_cast<std::size_t>(index(p.who))] += p.nodes;
+  Json j;
+  j["type"] = "decision";
+  j["k"] = p.k;
+  j["player"] = to_string(p.who);
+  j["strategy"] = p.strategy;
+  j["window"] = {p.k, p.window_end};
+  j["commit"] = {p.k, p.commit_end};
+  Json plan = Json::array();
+  for (std::size_t i = 0; i < p.plan.size(); ++i)
+    plan.push_back(action_json(p.who, p.k + static_cast<Step>(i), p.plan[i], scenario_.game->mode));
+  j["plan"] = plan;
+  if (!p.expected_opponent.empty()) {
+    Json expected = Json::array();
+    for (std::size_t i = 0; i < p.expected_opponent.size(); ++i)
+      expected.push_back(action_json(opponent(p.who), p.k + static_cast<Step>(i),
+                                     p.expected_opponent[i], scenario_.game->mode));
+    j["expected"] = expected;
+  }
+  if (p.has_value) {
+    j["value"] = p.value;
+    j["nodes"] = p.nodes;
+    // Only an approximate planner says so: exact traces stay as they were.
+    const PlannerOptions& planner = scenario_.player(p.who).planner;
+    if (planner.method != PlannerMethod::exact && p.strategy == "rolling-horizon") {
+      j["method"] = to_string(planner.method);
+      if (planner.method == PlannerMethod::restricted) j["moves"] = planner.moves;
+    }
+  }
+  if (p.elapsed_ms >= 0.0) j["elapsed_ms"] = p.elapsed_ms;
+  write(j.dump());
+}
+
+void Recorder::write_peer(Step k, const PeerEvent& p) {
+  Json j;
+  j["type"] = "peer";
+  j["k"] = k;
+  j["peer"] = p.peer;
+  j["event"] = to_string(p.kind);
+  if (p.kind == PeerEvent::Kind::joined) {
+    j["name"] = p.name;
+    j["endpoint"] = p.endpoint;
+    if (p.token) j["token"] = true;  // that the peer proved a token, never the token
+  } else {
+    j["fallback"] = to_string(p.fallback);
+    j["reason"] = p.reason;
+  }
+  write(j.dump());
 }
 
 void Recorder::write_step(Step k) {

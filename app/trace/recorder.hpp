@@ -91,6 +91,8 @@ class Recorder final : public Process {
   };
   void write(const std::string& line);
   void write_step(Step k);
+  void write_decision(const DecisionMade& decision);
+  void write_peer(Step k, const PeerEvent& peer);
   void write_header();
   void track_step(Step k);
   void summarise_window();
