@@ -84,12 +84,9 @@ std::vector<int> attacker_move_key(const GameSpec& g, double budget) {
   return key;
 }
 
-std::shared_ptr<const AttackerMoveList> build_attacker_moves(const GameSpec& g,
-                                                             const std::vector<int>& key) {
-  auto out = std::make_shared<AttackerMoveList>();
-  const bool node_mode = g.mode == AttackMode::node;
-  const int units = node_mode ? g.graph.agents() : g.graph.edge_count();
-  const Mask universe = low_bits(units);
+AttackerMoveList attacker_moves_within(const GameSpec& g, const std::vector<int>& key,
+                                       Mask universe) {
+  AttackerMoveList out;
   std::vector<Mask> strong_sets;
   std::vector<Mask> normal_sets;
   bounded_subsets(universe, static_cast<int>(key.size()) - 1, strong_sets);
@@ -97,7 +94,7 @@ std::shared_ptr<const AttackerMoveList> build_attacker_moves(const GameSpec& g,
     bounded_subsets(universe & ~s, key[static_cast<std::size_t>(popcount(s))], normal_sets);
     for (const Mask n : normal_sets) {
       AttackerMove mv;
-      if (node_mode) {
+      if (g.mode == AttackMode::node) {
         mv.action = g.node_attack(n, s);
       } else {
         mv.action.normal = n;
@@ -105,10 +102,16 @@ std::shared_ptr<const AttackerMoveList> build_attacker_moves(const GameSpec& g,
       }
       mv.count = popcount(n) + popcount(s);
       mv.cost = g.attacker_cost(mv.action);
-      out->push_back(mv);
+      out.push_back(mv);
     }
   }
   return out;
+}
+
+std::shared_ptr<const AttackerMoveList> build_attacker_moves(const GameSpec& g,
+                                                             const std::vector<int>& key) {
+  const int units = g.mode == AttackMode::node ? g.graph.agents() : g.graph.edge_count();
+  return std::make_shared<const AttackerMoveList>(attacker_moves_within(g, key, low_bits(units)));
 }
 
 double JamGame::attacker_budget(const Snapshot& s) {

@@ -34,6 +34,10 @@ using AttackerMoveList = std::vector<AttackerMove>;
 std::vector<int> attacker_move_key(const GameSpec& spec, double budget);
 std::shared_ptr<const AttackerMoveList> build_attacker_moves(const GameSpec& spec,
                                                              const std::vector<int>& key);
+// The moves of build_attacker_moves() whose units (edges, or nodes in node mode) all lie in
+// `universe`, in its order: the restricted planner's candidates.
+AttackerMoveList attacker_moves_within(const GameSpec& spec, const std::vector<int>& key,
+                                       Mask universe);
 
 struct StageOutcome {
   Mask active;

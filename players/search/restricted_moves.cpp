@@ -32,44 +32,6 @@ double moves_over(const std::vector<int>& key, int units) {
   return count;
 }
 
-// Every subset of `universe` with at most `limit` members, ascending as integers.
-void bounded_subsets(Mask universe, int limit, std::vector<Mask>& out) {
-  out.clear();
-  const std::vector<int> bits = mask_to_list(universe);
-  auto grow = [&](auto&& self, std::size_t from, Mask current, int left) -> void {
-    out.push_back(current);
-    if (left == 0) return;
-    for (std::size_t i = from; i < bits.size(); ++i)
-      self(self, i + 1, current | bit(bits[i]), left - 1);
-  };
-  if (limit >= 0) grow(grow, 0, 0, limit);
-  std::sort(out.begin(), out.end());
-}
-
-// The moves of build_attacker_moves() whose units all lie in `universe`, in its order.
-AttackerMoveList moves_within(const GameSpec& g, const std::vector<int>& key, Mask universe) {
-  AttackerMoveList out;
-  std::vector<Mask> strong_sets;
-  std::vector<Mask> normal_sets;
-  bounded_subsets(universe, static_cast<int>(key.size()) - 1, strong_sets);
-  for (const Mask s : strong_sets) {
-    bounded_subsets(universe & ~s, key[static_cast<std::size_t>(popcount(s))], normal_sets);
-    for (const Mask n : normal_sets) {
-      AttackerMove mv;
-      if (g.mode == AttackMode::node) {
-        mv.action = g.node_attack(n, s);
-      } else {
-        mv.action.normal = n;
-        mv.action.strong = s;
-      }
-      mv.count = popcount(n) + popcount(s);
-      mv.cost = g.attacker_cost(mv.action);
-      out.push_back(mv);
-    }
-  }
-  return out;
-}
-
 // Whether edge e lies in a cut of at most `most` edges that the scores reward.
 bool in_small_cut(const Graph& graph, const std::vector<int>& degree, int e, int most) {
   const Edge& edge = graph.edge(e);
@@ -186,7 +148,7 @@ std::shared_ptr<const AttackerMoveList> restricted_attacker_moves(const Snapshot
   used = std::max(used, std::min(units, 1));
   Mask universe = 0;
   for (int i = 0; i < used; ++i) universe |= bit(order[static_cast<std::size_t>(i)]);
-  const AttackerMoveList all = moves_within(g, key, universe);
+  const AttackerMoveList all = attacker_moves_within(g, key, universe);
   const std::vector<std::size_t> pick = best_moves(snapshot, all, wanted);
   auto out = std::make_shared<AttackerMoveList>();
   for (const std::size_t i : pick) out->push_back(all[i]);
