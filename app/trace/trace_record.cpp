@@ -393,6 +393,7 @@ std::optional<TraceRecord> TraceReader::record(int number, std::string text, boo
     // jamsim writes every line with its newline in one write: a last line without one that does
     // not parse is what a kill in mid-write leaves, not bad input.
     if (terminated || !seen_header_) throw;
+    cut_off_line_ = number;
     warnings_.push_back(
         fmt::format("{}: warning: line {} is cut off (the run was stopped while "
                     "writing it); it is ignored",

@@ -83,6 +83,8 @@ class TraceReader {
   // At the end: how the trace ends when a run did not finish writing it (a torn last line, no
   // summary line), as "FILE: warning: ..." lines for stderr. Empty for a complete trace.
   const std::vector<std::string>& warnings() const { return warnings_; }
+  // The number of the torn last line that warnings() reports, if there was one.
+  std::optional<int> cut_off_line() const { return cut_off_line_; }
 
  private:
   class Lines;
@@ -97,6 +99,7 @@ class TraceReader {
   std::optional<std::int64_t> last_step_;
   int last_record_line_ = 0;
   std::vector<std::string> warnings_;
+  std::optional<int> cut_off_line_;
 };
 
 }  // namespace jamsim

@@ -1,5 +1,9 @@
 #include "app/view/page_data.hpp"
 
+#include <fmt/format.h>
+
+#include <optional>
+
 #include "app/trace/trace_record.hpp"
 
 namespace jamsim {
@@ -21,6 +25,10 @@ std::string embedded_trace(const std::string& path, std::string& warnings) {
     append_script_safe(data, r->text());
     data.push_back('\n');
   }
+  // A truncated trace would show a run that is not the one recorded: no page is made of it.
+  if (const std::optional<int> cut = reader.cut_off_line())
+    throw TraceInputError(fmt::format(
+        "{}: line {} is cut off: the trace is truncated (no page is written of it)", path, *cut));
   for (const std::string& w : reader.warnings()) warnings += w + "\n";
   return data;
 }

@@ -49,19 +49,6 @@ void check_scenario(const std::string& path, const std::string& text, const std:
         path, trace, got, want.empty() ? "missing" : want));
 }
 
-// A last line cut off in mid-write is what a truncated file looks like: refused, as the page
-// would show a run that is not the one recorded.
-void refuse_truncated(const std::string& warnings) {
-  std::istringstream lines(warnings);
-  for (std::string w; std::getline(lines, w);) {
-    const std::size_t cut = w.find(" is cut off");
-    const std::size_t tag = w.find(": warning: ");
-    if (cut == std::string::npos || tag == std::string::npos || tag > cut) continue;
-    throw TraceInputError(w.substr(0, tag) + ": " + w.substr(tag + 11, cut + 11 - tag - 11) +
-                          ": the trace is truncated (no page is written of it)");
-  }
-}
-
 std::string page_text(std::string_view page, const std::string& data, const std::string& scenario) {
   const std::size_t at = page.find(kViewerDataMarker);
   std::string html;
@@ -117,7 +104,6 @@ int view_command(const ViewCommand& cmd, std::ostream& out, std::ostream& err) {
   try {
     std::string warnings;
     const std::string data = embedded_trace(cmd.trace, warnings);
-    refuse_truncated(warnings);
     std::string scenario;
     if (!cmd.scenario.empty()) {
       scenario = read_scenario(cmd.scenario);
