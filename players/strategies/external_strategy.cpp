@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <utility>
@@ -131,24 +132,23 @@ class ReplyReader {
 }
 
 // Printable ASCII kept, any other byte as \xNN, a backslash as \\ when `escape_backslash`; at
-// most `max` bytes, then "...".
+// most `max` bytes, then "..." when text was left out. An escape is kept whole or not at all, so
+// the bound holds even when it would fall inside one (a reader never sees a cut escape either).
 std::string ascii_only(const std::string& text, std::size_t max, bool escape_backslash) {
   std::string out;
   for (const char ch : text) {
-    if (out.size() >= max) {
+    const auto c = static_cast<unsigned char>(ch);
+    char piece[8] = {ch, '\0'};
+    if (ch == '\\' && escape_backslash)
+      std::snprintf(piece, sizeof piece, "\\\\");
+    else if (c < 0x20 || c >= 0x7f)
+      std::snprintf(piece, sizeof piece, "\\x%02x", static_cast<unsigned int>(c));
+    const std::size_t n = std::strlen(piece);
+    if (out.size() + n > max) {
       out += "...";
       break;
     }
-    const auto c = static_cast<unsigned char>(ch);
-    if (ch == '\\' && escape_backslash) {
-      out += "\\\\";
-    } else if (c >= 0x20 && c < 0x7f) {
-      out += ch;
-    } else {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned int>(c));
-      out += buf;
-    }
+    out.append(piece, n);
   }
   return out;
 }

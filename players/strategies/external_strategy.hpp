@@ -61,12 +61,14 @@ std::string decide_message(const Snapshot& snapshot, int steps);
 std::optional<Plan> parse_plan_reply(const std::string& line, const Snapshot& snapshot, int steps,
                                      const std::string& peer);
 
-// A peer's text made safe for a message and a trace line: at most `max` bytes, printable ASCII,
-// a backslash as \\ and any other byte as \xNN (a peer may send any bytes; the trace must stay
-// valid UTF-8). Reversible: each output is the quoting of one input only.
+// A peer's text made safe for a message and a trace line: printable ASCII, a backslash as \\ and
+// any other byte as \xNN (a peer may send any bytes; the trace must stay valid UTF-8), at most
+// `max` bytes and then "..." if some was left out, an escape never cut. Reversible: each unclipped
+// output is the quoting of one input only.
 std::string printable(const std::string& text, std::size_t max = 200);
-// A message that already quotes peer text (through printable) clipped to `max` bytes: printable
-// ASCII and backslashes kept as they are, so quoted text is not quoted twice.
+// A message that already quotes peer text (through printable) clipped to `max` bytes (then "...",
+// as printable): printable ASCII and backslashes kept as they are, so quoted text is not quoted
+// twice.
 std::string clip_message(const std::string& text, std::size_t max);
 
 }  // namespace jamsim

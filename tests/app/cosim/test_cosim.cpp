@@ -1063,6 +1063,27 @@ TEST(CosimProtocol, PeerTextQuotingIsReversible) {
   EXPECT_EQ(clip_message("hello.name: " + printable("\\x01"), 500), "hello.name: \\\\x01");
 }
 
+// The bound is on what is written, escapes included: an escape that would cross it is left out
+// whole (a fuzzed hello whose name ended in non-ASCII bytes near the bound came back 106 bytes
+// long from printable(name, 100)).
+TEST(CosimProtocol, PeerTextQuotingNeverPassesItsBound) {
+  EXPECT_EQ(printable(std::string(99, 'a') + "\xde\xb9", 100), std::string(99, 'a') + "...");
+  EXPECT_EQ(printable(std::string(98, 'a') + "\\\\", 100), std::string(98, 'a') + "\\\\...");
+  EXPECT_EQ(printable(std::string(100, 'a'), 100), std::string(100, 'a'));
+  EXPECT_EQ(printable(std::string(101, 'a'), 100), std::string(100, 'a') + "...");
+  for (std::size_t max = 0; max < 12; ++max) {
+    for (const std::string& text : {std::string("\x01\x02\x03\x04"), std::string("a\\b\xff\\")}) {
+      const std::string q = printable(text, max);
+      const bool clipped =
+          q.size() >= 3 && q.compare(q.size() - 3, 3, "...") == 0 && unquote(q) != text;
+      EXPECT_LE(q.size() - (clipped ? 3 : 0), max) << "max " << max << ": " << q;
+      if (!clipped) {
+        EXPECT_EQ(unquote(q), text);
+      }
+    }
+  }
+}
+
 Scenario load(const std::string& yaml, const std::string& path = "cosim.yaml") {
   return parse_scenario(yaml, path);
 }
