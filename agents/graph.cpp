@@ -40,7 +40,10 @@ std::vector<int> Graph::component_labels(const EdgeSet& active) const {
 }
 
 std::vector<int> Graph::component_labels(Mask active) const {
-  return labels([&](auto&& f) { for_each_bit(active, f); });
+  return labels([&](auto&& f) {
+    for_each_bit(active, f);
+    for (int e = mask_width(); e < edge_count(); ++e) f(e);
+  });
 }
 
 template <class EachEdge>

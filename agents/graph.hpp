@@ -34,15 +34,23 @@ class Graph {
   double weight(int e) const { return weights_[static_cast<std::size_t>(e)]; }
   const std::vector<double>& weights() const { return weights_; }
   EdgeSet all_edges() const { return EdgeSet::all(edge_count()); }
-  // The planner's form (precondition: at most 64 edges).
-  Mask all_edges_mask() const { return low_bits(edge_count()); }
+  // The edges a Mask names: bit e is edge e below mask_width(), and every edge from mask_width()
+  // on is present in each Mask form below. It is the whole graph unless narrowed: a planner's
+  // local view of a larger graph (players/search/local_game.hpp) puts the edges it acts on
+  // first and holds the rest up, so that its masks stay 64 bits wide.
+  int mask_width() const { return mask_width_ < 0 ? edge_count() : mask_width_; }
+  // Precondition: 0 <= width <= min(edge_count(), 64).
+  void narrow_masks(int width) { mask_width_ = width; }
+  // The planner's form (precondition: mask_width() at most 64).
+  Mask all_edges_mask() const { return low_bits(mask_width()); }
   // Edges adjacent to a node (the set a node attack jams).
   const EdgeSet& incident(int node) const { return incident_[static_cast<std::size_t>(node)]; }
   // The planner's form (precondition: at most 64 edges).
   Mask incident_mask(int node) const { return incident_mask_[static_cast<std::size_t>(node)]; }
 
   // Label of each agent's component in (V, active): the smallest agent index in it. Every
-  // question below has a Mask form for the exact planner's graphs (at most 64 edges).
+  // question below has a Mask form for the exact planner's graphs (a mask_width() of at most 64;
+  // the held edges past it count as active).
   std::vector<int> component_labels(const EdgeSet& active) const;
   std::vector<int> component_labels(Mask active) const;
   // Components as sorted member lists, ordered by their smallest member.
@@ -66,6 +74,7 @@ class Graph {
 
  private:
   int n_ = 0;
+  int mask_width_ = -1;  // the whole graph
   std::vector<Edge> edges_;
   std::vector<double> weights_;
   template <class EachEdge>

@@ -10,7 +10,8 @@ target_link_libraries(jamsim_players_game PUBLIC jamsim_players_core)
 jamsim_library(jamsim_players_search players/search search/rolling_horizon.cpp
                search/move_tables.cpp search/parallel_rounds.cpp search/search.cpp
                search/search_last_stage.cpp search/greedy_planner.cpp
-               search/restricted_moves.cpp)
+               search/restricted_moves.cpp
+               search/local_game.cpp)
 target_link_libraries(jamsim_players_search PUBLIC jamsim_players_game Boost::boost
                       Threads::Threads)
 

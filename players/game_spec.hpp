@@ -81,11 +81,13 @@ struct GameSpec {
     act.normal &= ~act.strong;
     return act;
   }
-  // Whether the exact planner's 64-bit masks hold this game's sets: at most 64 edges, and at most
-  // 64 nodes in node mode.
+  // Whether the exact planner's 64-bit masks hold this game's sets: at most 64 edges named by
+  // masks (graph.mask_width(): a local view holds the others up), and in node mode at most 64
+  // nodes and 64 edges in all (a node attack jams every edge at its node).
   bool fits_masks() const {
-    return graph.edge_count() <= kMaxMaskBits &&
-           (mode != AttackMode::node || graph.agents() <= kMaxMaskBits);
+    if (mode == AttackMode::node)
+      return graph.edge_count() <= kMaxMaskBits && graph.agents() <= kMaxMaskBits;
+    return graph.mask_width() <= kMaxMaskBits;
   }
 
   // Stage payoff of the attacker, u^A = a z - b c; the defender's is its negative.

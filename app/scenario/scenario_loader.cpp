@@ -35,7 +35,7 @@
 #include "app/scenario/scenario_parser.hpp"
 #include "app/scenario/strategies.hpp"
 #include "app/scenario/yaml_reader.hpp"
-#include "players/game/jam_game.hpp"
+#include "players/search/rolling_horizon.hpp"
 
 namespace jamsim {
 
@@ -246,11 +246,9 @@ PlayerConfig ScenarioParser::parse_player(Role role, const Val& v) {
     fallback_rh = config.external.fallback == ExternalPeerConfig::Fallback::rolling_horizon;
   }
 
-  // The exact planner plays in 64-bit masks: a player that plans (or falls back to planning) on a
-  // larger graph is refused here, at its strategy, rather than at its first decision.
+  // Whether its planner can play this graph is known once its method is (parse_player_planners).
   if (traits.needs_horizon || fallback_rh)
-    if (const std::optional<std::string> why = exact_planner_refusal(spec_))
-      r_.fail(strategy_val, *why);
+    planning_strategy_[static_cast<std::size_t>(index(role))] = strategy_val;
   parse_horizon_and_schedule(pf, traits, fallback_rh, strategy, ps);
   parse_player_script(role, pf, config, strategy, ps);
   // Read once the top-level planner is known (parse_player_planners), which it overrides.
@@ -415,11 +413,32 @@ void ScenarioParser::parse_player_planners(const std::optional<Val>& top) {
     const bool plans = player.strategy->traits.needs_horizon ||
                        player.external.fallback == ExternalPeerConfig::Fallback::rolling_horizon;
     restricted = restricted || (plans && player.planner.method == PlannerMethod::restricted);
+    const auto names_method = [](const std::optional<Val>& v) {
+      return v && v->node.IsMap() && v->node["method"];
+    };
+    refuse_unplayable_graph(role, player.planner.method,
+                            names_method(own) ? own : (names_method(top) ? top : std::nullopt));
   }
   if (top && top->node.IsMap() && top->node["moves"] && !restricted)
     r_.fail(r_.fields(*top, {"method", "moves", "node_limit", "memory_limit", "threads"})
                 .require("moves"),
             "only method restricted takes moves (no player that plans uses it)");
+}
+
+// A player that plans (or falls back to planning) with a method that cannot play the graph is
+// refused here, at the `method` it took (`planner`, when it is written), else at its strategy,
+// rather than at its first decision.
+void ScenarioParser::refuse_unplayable_graph(Role role, PlannerMethod method,
+                                             const std::optional<Val>& planner) {
+  const std::optional<Val>& strategy = planning_strategy_[static_cast<std::size_t>(index(role))];
+  if (!strategy) return;
+  const std::optional<std::string> why = planner_refusal(spec_, method);
+  if (!why) return;
+  if (planner)
+    r_.fail(r_.fields(*planner, {"method", "moves", "node_limit", "memory_limit", "threads"})
+                .require("method"),
+            *why);
+  r_.fail(*strategy, *why);
 }
 
 void ScenarioParser::parse_summary(const Val& v) {

@@ -89,6 +89,7 @@ class ScenarioParser {
   std::string parse_token(const Val& v) const;
   void parse_planner(const Val& v, PlannerOptions& into) const;
   void parse_player_planners(const std::optional<Val>& top);
+  void refuse_unplayable_graph(Role role, PlannerMethod method, const std::optional<Val>& planner);
   void parse_summary(const Val& v);
 
   // scenario_network.cpp: agents, edges, weights, x0, the link model, and the overflow bounds.
@@ -142,6 +143,8 @@ class ScenarioParser {
   int agents_ = 0;
   std::vector<Edge> edges_;
   std::array<std::optional<Val>, 2> player_planner_;  // each player's own planner map, by index
+  // Each planning player's `strategy` value, where a planner that cannot play the graph is refused.
+  std::array<std::optional<Val>, 2> planning_strategy_;
 };
 
 }  // namespace jamsim::scenario_detail

@@ -54,15 +54,11 @@ const std::shared_ptr<const GameSpec>& fitting(const Snapshot& s) {
 
 std::optional<std::string> exact_planner_refusal(const GameSpec& g) {
   if (g.fits_masks()) return std::nullopt;
-  const bool nodes = g.mode == AttackMode::node && g.graph.agents() > kMaxMaskBits;
-  // Every planner method (exact, restricted, greedy) searches the exact planner's game, so all
-  // of them are bound by its masks until the approximate methods get sets of their own.
-  return "rolling-horizon plans in 64-bit masks with every planner method (exact, restricted, "
-         "greedy): at most 64 edges, and 64 agents in node mode; this graph has " +
-         (nodes ? std::to_string(g.graph.agents()) + " agents"
-                : std::to_string(g.graph.edge_count()) + " edges") +
-         ". Planning on larger graphs is not built yet: such a player can be scripted, none, or "
-         "an external peer without a rolling-horizon fallback";
+  return "the planner's game plays in 64-bit masks: at most 64 edges named by masks (and 64 agents "
+         "and 64 edges in node mode); this graph has " +
+         std::to_string(g.graph.agents()) + " agents and " + std::to_string(g.graph.edge_count()) +
+         " edges. Methods restricted and greedy play a larger graph on a local view of it "
+         "(players/search/local_game.hpp)";
 }
 
 namespace {
@@ -76,7 +72,7 @@ int fits(double budget, double unit) {
 }  // namespace
 
 std::vector<int> attacker_move_key(const GameSpec& g, double budget) {
-  const int units = g.mode == AttackMode::node ? g.graph.agents() : g.graph.edge_count();
+  const int units = g.mode == AttackMode::node ? g.graph.agents() : g.graph.mask_width();
   std::vector<int> key;
   const int strong = std::min(units, fits(budget, g.cost_strong));
   for (int s = 0; s <= strong; ++s)
@@ -110,7 +106,7 @@ AttackerMoveList attacker_moves_within(const GameSpec& g, const std::vector<int>
 
 std::shared_ptr<const AttackerMoveList> build_attacker_moves(const GameSpec& g,
                                                              const std::vector<int>& key) {
-  const int units = g.mode == AttackMode::node ? g.graph.agents() : g.graph.edge_count();
+  const int units = g.mode == AttackMode::node ? g.graph.agents() : g.graph.mask_width();
   return std::make_shared<const AttackerMoveList>(attacker_moves_within(g, key, low_bits(units)));
 }
 
@@ -190,9 +186,9 @@ StageOutcome JamGame::stage(const State& x, const MaskAction& attack, Mask recov
   out.z = disagreement(next);
   // The table is allocated on the first stage, not with the game: a planner that asks for a
   // stage or two per decision should not clear 2^m entries every decision.
-  if (group_index_.empty() && g.graph.edge_count() <= 20) {
-    group_index_.assign(std::size_t{1} << g.graph.edge_count(), 0.0);
-    group_known_.assign(std::size_t{1} << g.graph.edge_count(), 0);
+  if (group_index_.empty() && g.graph.mask_width() <= 20) {
+    group_index_.assign(std::size_t{1} << g.graph.mask_width(), 0.0);
+    group_known_.assign(std::size_t{1} << g.graph.mask_width(), 0);
   }
   if (!group_index_.empty()) {
     const auto i = static_cast<std::size_t>(out.active);

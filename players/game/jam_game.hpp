@@ -14,9 +14,9 @@
 
 namespace jamsim {
 
-// Why the exact planner cannot play this game (more edges, or nodes in node mode, than its 64-bit
-// masks hold), naming the approximate methods; nullopt when it can. JamGame throws
-// std::invalid_argument with it; the loader refuses such a scenario with it.
+// Why this game does not fit the planner's 64-bit masks (more masked edges, or nodes or edges in
+// node mode, than they hold); nullopt when it does. JamGame throws std::invalid_argument with it;
+// which methods can still plan is planner_refusal's (players/search/rolling_horizon.hpp).
 std::optional<std::string> exact_planner_refusal(const GameSpec& spec);
 
 struct AttackerMove {

@@ -41,6 +41,7 @@ struct Tables {
         links(moves.links),
         by_cost(moves.by_cost) {
     n = spec.graph.agents();
+    held_from = static_cast<std::size_t>(spec.graph.mask_width());
     state_size = static_cast<std::size_t>(n) * static_cast<std::size_t>(d);
     // c only enters the payoff through b c; with b = 0 (and a not -0.0) it cannot change a bit.
     needs_group_index = spec.b != 0.0 || std::signbit(spec.a);
@@ -57,6 +58,7 @@ struct Tables {
   const GameSpec& spec;
   Eigen::Index d;
   int n = 0;
+  std::size_t held_from = 0;       // edges from here on are up at every stage (a local view)
   std::size_t state_size = 0;      // n d doubles, column by column
   const std::vector<Edge>& edges;  // the graph's own: copies cost three mallocs a plan
   const std::vector<double>& weight;
@@ -153,6 +155,7 @@ inline Mask largest_reply(const MoveLinks& links, int fit) {
 // inner loop.
 [[gnu::noinline]] inline double disagreement_of(const double* x, int n, Eigen::Index d) {
   const auto rows = static_cast<std::size_t>(n);
+  if (n > kPairwiseDisagreementAgents) return centred_disagreement(x, rows, d);
   double z = 0.0;
   if (d == 1) {
     for (std::size_t i = 0; i < rows; ++i) {
@@ -203,15 +206,17 @@ StagePayoff stage_payoff(const Tables& rules, const double* x, Mask active, doub
   for (Eigen::Index col = 0; col < rules.d; ++col) {
     const double* xc = x + static_cast<std::size_t>(col) * rows;
     double* nc = next + static_cast<std::size_t>(col) * rows;
-    for_each_bit(active, [&](int e) {
-      const auto ei = static_cast<std::size_t>(e);
-      const auto u = static_cast<std::size_t>(rules.edges[ei].u);
-      const auto v = static_cast<std::size_t>(rules.edges[ei].v);
-      const double a = rules.weight[ei];
+    auto update = [&](std::size_t e) {
+      const auto u = static_cast<std::size_t>(rules.edges[e].u);
+      const auto v = static_cast<std::size_t>(rules.edges[e].v);
+      const double a = rules.weight[e];
       const double diff = xc[v] - xc[u];
       nc[u] += a * diff;
       nc[v] -= a * diff;
-    });
+    };
+    for_each_bit(active, [&](int e) { update(static_cast<std::size_t>(e)); });
+    // A local view's held edges, after the masked ones as consensus_step's Mask form has them.
+    for (std::size_t e = rules.held_from; e < rules.edges.size(); ++e) update(e);
   }
   const double z = disagreement_of(next, n, rules.d);
   const double cg = rules.needs_group_index ? group_index(active) : 0.0;

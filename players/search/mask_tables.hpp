@@ -206,7 +206,7 @@ class GroupIndexCache {
   void use(const std::shared_ptr<const GameSpec>& spec) {
     if (spec == spec_ && values_.size() < (std::size_t{1} << 18)) return;
     spec_ = spec;
-    values_.reset(spec->graph.edge_count());
+    values_.reset(spec->graph.mask_width());
   }
   template <class F>
   double get(Mask active, F&& compute) {

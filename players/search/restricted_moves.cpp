@@ -38,7 +38,10 @@ bool in_small_cut(const Graph& graph, const std::vector<int>& degree, int e, int
   if (degree[static_cast<std::size_t>(edge.u)] <= most ||
       degree[static_cast<std::size_t>(edge.v)] <= most)
     return true;
-  return !graph.connected(graph.all_edges_mask() & ~bit(e));
+  if (graph.mask_width() <= kMaxMaskBits) return !graph.connected(graph.all_edges_mask() & ~bit(e));
+  EdgeSet rest = graph.all_edges();
+  rest.reset(e);
+  return !graph.connected(rest);
 }
 
 // The most units one move can jam within the key.
@@ -106,8 +109,9 @@ std::vector<double> attack_unit_scores(const Snapshot& snapshot) {
     ++degree[static_cast<std::size_t>(e.u)];
     ++degree[static_cast<std::size_t>(e.v)];
   }
-  std::vector<double> edge_score(static_cast<std::size_t>(graph.edge_count()), 0.0);
-  for (int e = 0; e < graph.edge_count(); ++e) {
+  // A local view's held edges are no one's to jam: only the masked ones are units.
+  std::vector<double> edge_score(static_cast<std::size_t>(graph.mask_width()), 0.0);
+  for (int e = 0; e < graph.mask_width(); ++e) {
     const Edge& edge = graph.edge(e);
     const double spread = (snapshot.x.row(edge.u) - snapshot.x.row(edge.v)).squaredNorm();
     const double cut = in_small_cut(graph, degree, e, most) ? 2.0 : 1.0;
@@ -124,13 +128,10 @@ std::vector<double> attack_unit_scores(const Snapshot& snapshot) {
   return agent_score;
 }
 
-std::shared_ptr<const AttackerMoveList> restricted_attacker_moves(const Snapshot& snapshot,
-                                                                  std::uint64_t moves,
-                                                                  bool always) {
+std::vector<int> best_attack_units(const Snapshot& snapshot, std::uint64_t moves) {
   const double wanted = static_cast<double>(std::max<std::uint64_t>(moves, 1));
-  if (!always && attacker_move_count(snapshot) <= wanted) return nullptr;
-  const GameSpec& g = *snapshot.spec;
-  const std::vector<int> key = attacker_move_key(g, JamGame::attacker_budget(snapshot));
+  const std::vector<int> key =
+      attacker_move_key(*snapshot.spec, JamGame::attacker_budget(snapshot));
   const std::vector<double> score = attack_unit_scores(snapshot);
   const int units = static_cast<int>(score.size());
   // The best-scoring units first, ties by index.
@@ -146,8 +147,19 @@ std::shared_ptr<const AttackerMoveList> restricted_attacker_moves(const Snapshot
          moves_over(key, used + 1) <= kListedPerMove * wanted)
     ++used;
   used = std::max(used, std::min(units, 1));
+  order.resize(static_cast<std::size_t>(used));
+  return order;
+}
+
+std::shared_ptr<const AttackerMoveList> restricted_attacker_moves(const Snapshot& snapshot,
+                                                                  std::uint64_t moves,
+                                                                  bool always) {
+  const double wanted = static_cast<double>(std::max<std::uint64_t>(moves, 1));
+  if (!always && attacker_move_count(snapshot) <= wanted) return nullptr;
+  const GameSpec& g = *snapshot.spec;
+  const std::vector<int> key = attacker_move_key(g, JamGame::attacker_budget(snapshot));
   Mask universe = 0;
-  for (int i = 0; i < used; ++i) universe |= bit(order[static_cast<std::size_t>(i)]);
+  for (const int unit : best_attack_units(snapshot, moves)) universe |= bit(unit);
   const AttackerMoveList all = attacker_moves_within(g, key, universe);
   const std::vector<std::size_t> pick = best_moves(snapshot, all, wanted);
   auto out = std::make_shared<AttackerMoveList>();

@@ -18,6 +18,10 @@ namespace jamsim {
 // agent of degree at most the units it can jam); an agent the sum over its edges.
 std::vector<double> attack_unit_scores(const Snapshot& snapshot);
 
+// The units restricted's moves are drawn from (see below), best first, ties by index: at most
+// `moves`, fewer when the moves over them would pass 16 x `moves`.
+std::vector<int> best_attack_units(const Snapshot& snapshot, std::uint64_t moves);
+
 // The `moves` most promising moves of the decision's list, ascending as the exact list is (so the
 // tie rules see them in the exact planner's order). They are drawn from the moves over the
 // best-scoring units (at most `moves` units, fewer when their moves would pass 16 x `moves`); they

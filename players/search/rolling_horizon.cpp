@@ -13,6 +13,7 @@
 #include "players/game/equilibrium_path.hpp"
 #include "players/search/fast_rules.hpp"
 #include "players/search/greedy_planner.hpp"
+#include "players/search/local_game.hpp"
 #include "players/search/move_tables.hpp"
 #include "players/search/parallel_rounds.hpp"
 #include "players/search/restricted_moves.hpp"
@@ -73,10 +74,33 @@ void check_move_list(const Snapshot& snapshot, const PlannerOptions& options) {
 
 }  // namespace
 
+std::optional<std::string> planner_refusal(const GameSpec& g, PlannerMethod method) {
+  if (g.fits_masks()) return std::nullopt;
+  if (g.mode == AttackMode::node)
+    return "in node mode every planner method plays in 64-bit masks: at most 64 agents and 64 "
+           "edges; this graph has " +
+           std::to_string(g.graph.agents()) + " agents and " +
+           std::to_string(g.graph.edge_count()) +
+           " edges. Planning node attacks on larger graphs is not built yet: such a player can be "
+           "scripted, none, or an external peer without a rolling-horizon fallback";
+  if (method != PlannerMethod::exact) return std::nullopt;
+  return "planner method exact plays in 64-bit masks: at most 64 edges; this graph has " +
+         std::to_string(g.graph.edge_count()) +
+         " edges. Methods restricted and greedy plan past 64 edges, on a local view of the edges "
+         "their "
+         "moves use (docs/planner.md, \"Past 64 edges\"): give this player planner: {method: "
+         "restricted}";
+}
+
 Plan RollingHorizonPlanner::plan(const Snapshot& snapshot, int steps) const {
   // Before any move list is built: its masks hold 64 edges (the loader refuses such scenarios).
-  if (const std::optional<std::string> why = exact_planner_refusal(*snapshot.spec))
+  if (const std::optional<std::string> why = planner_refusal(*snapshot.spec, options_.method))
     throw std::invalid_argument(*why);
+  // Past 64 edges: the same method on the view of the edges its moves may use.
+  if (!snapshot.spec->fits_masks()) {
+    const LocalView view = local_view(snapshot, best_attack_units(snapshot, options_.moves));
+    return to_decision_edges(plan(view.snapshot, steps), view);
+  }
   if (options_.method == PlannerMethod::greedy) return greedy_plan(snapshot, steps);
   std::shared_ptr<const MoveTable> moves;
   // A restricted list is the state's own, so it is built afresh rather than kept.
@@ -145,7 +169,7 @@ double subsets_up_to(int n, int k) {
 double attacker_move_count(const Snapshot& snapshot) {
   const GameSpec& g = *snapshot.spec;
   const std::vector<int> key = attacker_move_key(g, JamGame::attacker_budget(snapshot));
-  const int units = g.mode == AttackMode::node ? g.graph.agents() : g.graph.edge_count();
+  const int units = g.mode == AttackMode::node ? g.graph.agents() : g.graph.mask_width();
   double count = 0.0;
   for (std::size_t s = 0; s < key.size(); ++s) {
     const int strong = static_cast<int>(s);
@@ -170,7 +194,7 @@ double tree_size_bound(const Snapshot& snapshot) {
   const Step end = snapshot.k + g.player(snapshot.who).horizon - 1;
   const double budget_d = g.player(Role::defender).energy.supply(end) -
                           snapshot.spent[static_cast<std::size_t>(index(Role::defender))];
-  const int m = g.graph.edge_count();
+  const int m = g.graph.mask_width();
   const double replies =
       subsets_up_to(m, std::min(search::reply_edges_that_fit(budget_d, g.cost_recover), m));
   const double per_node = 3.0 + 4.0 * moves * (replies + 1.0);

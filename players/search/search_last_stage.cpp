@@ -51,7 +51,7 @@ double Search::leaf_value(const Node& nd, Mask active) {
 // only in energy.
 void Search::use_leaves_of(const Node& nd) {
   if (leaves_x_.empty() || std::memcmp(leaves_x_.data(), nd.x, sizeof(double) * state_size_) != 0) {
-    scratch_->leaves.reset(rules_.spec.graph.edge_count());
+    scratch_->leaves.reset(rules_.spec.graph.mask_width());
     leaves_x_.assign(nd.x, nd.x + state_size_);
   }
 }

@@ -2,6 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <random>
 #include <vector>
 
 #include "agents/consensus.hpp"
@@ -163,6 +164,33 @@ TEST(Disagreement, ShrinksAfterAStepOnTheHandExample) {
   consensus_step(g, 0b01, column({1, 2, 4}), next);
   // [1.25, 1.75, 4]: 0.25 + 7.5625 + 5.0625.
   EXPECT_DOUBLE_EQ(disagreement(next), 12.875);
+}
+
+// Past kPairwiseDisagreementAgents agents z is n sum ||x_i - mean||^2: the same number as the
+// pairs (to rounding), exactly 0 when every agent agrees (the planner relies on it at consensus),
+// and the pairs' own double up to the bound (every result so far was computed that way).
+TEST(Disagreement, PastThePairwiseBoundItIsTheSameNumberAndExactlyZeroAtConsensus) {
+  std::mt19937 rng(20261217);
+  std::uniform_real_distribution<double> u(-10.0, 10.0);
+  auto pairs = [](const State& x) {
+    double z = 0.0;
+    for (Eigen::Index i = 0; i < x.rows(); ++i)
+      for (Eigen::Index j = i + 1; j < x.rows(); ++j)
+        for (Eigen::Index c = 0; c < x.cols(); ++c) z += (x(i, c) - x(j, c)) * (x(i, c) - x(j, c));
+    return z;
+  };
+  for (const Eigen::Index n :
+       {Eigen::Index{2}, Eigen::Index{64}, Eigen::Index{65}, Eigen::Index{300}})
+    for (const Eigen::Index d : {Eigen::Index{1}, Eigen::Index{3}}) {
+      State x(n, d);
+      for (Eigen::Index i = 0; i < x.size(); ++i) x.data()[i] = u(rng);
+      if (n <= kPairwiseDisagreementAgents)
+        EXPECT_EQ(disagreement(x), pairs(x)) << n;
+      else
+        EXPECT_NEAR(disagreement(x), pairs(x), 1e-12 * pairs(x)) << n;
+      x.setConstant(0.1);
+      EXPECT_EQ(disagreement(x), 0.0) << n;
+    }
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 // Edge sets past 64 through every layer: a 100-edge ring with scripted players that jam and
 // recover edges past index 64 runs, its trace reads back (`jamsim trace`, `analyze --trace`), plan
 // replies and the swarm's step message carry such indices, node mode runs with more than 64
-// agents, and a rolling-horizon player on such a graph is refused at load, naming the
-// approximate planners.
+// agents, the exact planner is refused at load on such a graph, naming the methods that plan
+// there, and those methods (restricted, greedy) plan there through a local view.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -137,7 +137,7 @@ defender:
   EXPECT_EQ(steps[0]["components"], 2);
 }
 
-TEST(EdgeSetsPast64, RollingHorizonPastItsMasksIsRefusedAtLoadSayingPlanningThereIsNotBuilt) {
+TEST(EdgeSetsPast64, ExactPlanningPastItsMasksIsRefusedAtLoadNamingTheMethodsThatPlanThere) {
   const TempDir dir;
   const std::string path = write(dir, "rh.yaml", scenario(ring(100) + R"(attacker:
   strategy: rolling-horizon
@@ -152,8 +152,64 @@ defender:
   EXPECT_THAT(r.err, HasSubstr("rh.yaml:"));
   EXPECT_THAT(r.err, HasSubstr("strategy"));
   EXPECT_THAT(r.err, HasSubstr("100 edges"));
-  EXPECT_THAT(r.err, HasSubstr("every planner method (exact, restricted, greedy)"));
-  EXPECT_THAT(r.err, HasSubstr("Planning on larger graphs is not built yet"));
+  EXPECT_THAT(r.err, HasSubstr("Methods restricted and greedy plan past 64 edges"));
+}
+
+// A ring of 100 at rest but for agent 80: the edges at agent 80 (79 and 80) carry all the spread,
+// so an attacker that plans well jams them, past the masks' 64.
+std::string ring_with_one_outlier() {
+  std::string text = ring(100);
+  std::string x0;
+  for (int i = 0; i < 100; ++i) x0 += (i ? ", " : "") + std::string(i == 80 ? "10" : "0");
+  const auto at = text.find("  x0: [");
+  return text.substr(0, at) + "  x0: [" + x0 + "]\n";
+}
+
+TEST(EdgeSetsPast64, RestrictedAndGreedyPlanPast64EdgesAndTheRunPlaysTheirPlans) {
+  const TempDir dir;
+  RunCommand cmd;
+  cmd.scenario =
+      write(dir, "rh.yaml", "name: ring\nsteps: 6\n" + ring_with_one_outlier() + R"(attacker:
+  strategy: rolling-horizon
+  energy: {kappa: 2, rho: 1}
+  cost: {normal: 1, strong: 2}
+  horizon: 2
+  planner: {method: restricted, moves: 8}
+defender:
+  strategy: rolling-horizon
+  energy: {kappa: 1, rho: 1}
+  cost: {recover: 1}
+  horizon: 1
+  planner: {method: greedy}
+)");
+  cmd.trace = dir.file("rh.trace.jsonl");
+  const Ran r = test::run(cmd);
+  ASSERT_EQ(r.status, kExitOk) << r.err;
+  std::ifstream in(cmd.trace);
+  std::string line;
+  std::vector<Json> attacks;
+  int greedy = 0;
+  while (std::getline(in, line)) {
+    const Json j = Json::parse(line);
+    if (j["type"] != "decision") continue;
+    if (j["player"] == "defender") {
+      greedy += j["method"] == "greedy" ? 1 : 0;
+      continue;
+    }
+    EXPECT_EQ(j["method"], "restricted");
+    attacks.push_back(j["plan"][0]);
+  }
+  EXPECT_EQ(greedy, 6);
+  ASSERT_EQ(attacks.size(), 6u);
+  const Json first = attacks[0]["normal"].size() ? attacks[0]["normal"] : attacks[0]["strong"];
+  ASSERT_EQ(first.size(), 1u) << attacks[0];
+  EXPECT_TRUE(first[0] == 79 || first[0] == 80) << "the edges that carry the spread: " << first;
+  const std::vector<Json> steps = steps_of(cmd.trace);
+  ASSERT_EQ(steps.size(), 6u);
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    EXPECT_EQ(steps[k]["normal"], attacks[k]["normal"]) << "k=" << k;
+    EXPECT_EQ(steps[k]["strong"], attacks[k]["strong"]) << "k=" << k;
+  }
 }
 
 TEST(EdgeSetsPast64, PlanRepliesAndSwarmMessagesCarryEdgeIndicesPast64) {

@@ -203,14 +203,22 @@ std::vector<ErrorCase> cases() {
            "attacker:\n  strategy: rolling-horizon\n  energy: {kappa: 3, rho: 1}\n"
            "  cost: {normal: 1, strong: 2}\n  horizon: 2\ndefender: {strategy: none}\n",
        "attacker.strategy", 9,
-       "this graph has 65 edges. Planning on larger graphs is not built yet: such a player can be "
-       "scripted, none, or an external peer without a rolling-horizon fallback"},
+       "planner method exact plays in 64-bit masks: at most 64 edges; this graph has 65 edges. "
+       "Methods restricted and greedy plan past 64 edges"},
+      {"ExactPlannerPast64EdgesAtItsMethod",
+       kTop + path_network(66) +
+           "attacker:\n  strategy: rolling-horizon\n  energy: {kappa: 3, rho: 1}\n"
+           "  cost: {normal: 1, strong: 2}\n  horizon: 2\n  planner: {method: exact}\n"
+           "defender: {strategy: none}\n",
+       "attacker.planner.method", 13, "this graph has 65 edges"},
       {"ExactPlannerPast64NodesInNodeMode",
        kTop + path_network(65) +
            "attacker:\n  mode: node\n  strategy: none\ndefender:\n  strategy: rolling-horizon\n"
            "  energy: {kappa: 3, rho: 1}\n  cost: {recover: 1}\n  horizon: 2\n",
        "defender.strategy", 12,
-       "at most 64 edges, and 64 agents in node mode; this graph has 65 agents"},
+       "in node mode every planner method plays in 64-bit masks: at most 64 agents and 64 edges; "
+       "this graph has 65 agents and 64 edges. Planning node attacks on larger graphs is not built "
+       "yet"},
 
       // ----- network: weights and x0
       {"WeightsLength", kTop + R"(network:

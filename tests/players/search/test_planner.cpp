@@ -233,7 +233,7 @@ TEST(PlannerLimits, TheNodeLimitRefusesAnOversizedDecision) {
   EXPECT_EQ(RollingHorizonPlanner(tiny).plan(s, 1).nodes, needed.nodes);
 }
 
-TEST(PlannerMasks, APlannerPast64EdgesRefusesSayingPlanningThereIsNotBuilt) {
+TEST(PlannerMasks, TheExactMethodPast64EdgesRefusesNamingTheMethodsThatPlanThere) {
   auto spec = std::make_shared<GameSpec>();
   std::vector<Edge> ring;
   for (int i = 0; i < 70; ++i) ring.push_back({i, (i + 1) % 70});
@@ -248,13 +248,15 @@ TEST(PlannerMasks, APlannerPast64EdgesRefusesSayingPlanningThereIsNotBuilt) {
     (void)RollingHorizonPlanner().plan(s, 1);
     ADD_FAILURE() << "planned past its masks";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("70 edges"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("every planner method (exact, restricted, greedy)"),
+    EXPECT_NE(std::string(e.what()).find("this graph has 70 edges"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("Methods restricted and greedy plan past 64 edges"),
               std::string::npos)
         << e.what();
-    EXPECT_NE(std::string(e.what()).find("not built yet"), std::string::npos) << e.what();
   }
   EXPECT_THROW((void)JamGame(s), std::invalid_argument);
+  PlannerOptions restricted;
+  restricted.method = PlannerMethod::restricted;
+  EXPECT_EQ(RollingHorizonPlanner(restricted).plan(s, 1).actions.size(), 1u);
 }
 
 }  // namespace
