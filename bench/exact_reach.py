@@ -23,13 +23,16 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(HERE)
-LADDER = "6/8,8/12,10/15,12/20,15/25,18/30,20/35"
+LADDER = "6/8,8/12,10/15,12/20,15/25,18/30,19/32,20/32,20/33,20/34,20/35"
 
 
 def validate(jamsim, scenario, sets):
-    """The generated graph's m and kept seed, from `jamsim validate`."""
-    out = subprocess.run([jamsim, "validate", scenario] + sets, capture_output=True, text=True,
-                         check=True).stdout
+    """The generated graph's m and kept seed, from `jamsim validate`; None for a graph it refuses
+    (a draw past the planners' 64 edges, say), which has not the wanted m anyway."""
+    r = subprocess.run([jamsim, "validate", scenario] + sets, capture_output=True, text=True)
+    if r.returncode != 0:
+        return None, None
+    out = r.stdout
     m = int(re.search(r"generated: \S+ n = \d+, m = (\d+)", out).group(1))
     kept = int(re.search(r"\n\s+seed (\d+) after", out).group(1))
     return m, kept
