@@ -1,4 +1,5 @@
-// Run benchmarks: whole simulations of the shipped scenarios and of the ten-agent swarm
+// Run benchmarks: whole simulations of the shipped scenarios (the paper's cases and the 100-agent
+// swarm also to 1000 steps, the swarm on two planner threads too) and of the ten-agent swarm
 // (bench/swarm-10.yaml), trace serialised as `jamsim run` writes it (into a sink that only
 // counts bytes, so the disk is not timed). Reports steps per second; the swarm also runs with two
 // planner threads. Names are run/<scenario>/steps=<n>[/threads=2], and capacity/threads=<1|2> for
@@ -89,6 +90,9 @@ int main(int argc, char** argv) {
     // The paper's cases also run to 1000 steps, the length the issue's whole-run target names.
     jamsim::bench::register_run(p, s.steps, 1);
     if (s.name.rfind("paper-case-", 0) == 0) jamsim::bench::register_run(p, 1000, 1);
+    // Issue 18's swarm target: 1000 steps, on one planner thread and on two.
+    if (s.name == "swarm-100-geometric")
+      for (const int threads : {1, 2}) jamsim::bench::register_run(p, 1000, threads);
   }
   const fs::path swarm = root / "bench" / "swarm-10.yaml";
   jamsim::bench::register_run(swarm, 100, 1);

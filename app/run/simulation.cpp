@@ -134,7 +134,7 @@ void check_runnable(const Scenario& s, Step steps) {
     // The same test as the planner's before it builds the list, on the same list.
     const std::string at = std::string(to_string(b.role)) + " decision at k=" + std::to_string(b.k);
     const PlannerOptions& planner = s.player(b.role).planner;
-    // A restricted decision never builds the whole list.
+    // A restricted decision never builds the whole list (b.moves bounds its own).
     if (planner.method == PlannerMethod::restricted) continue;
     if (b.moves > static_cast<double>(planner.node_limit))
       throw UnsupportedError("planner.node_limit: " + at + ": its " +
@@ -166,8 +166,9 @@ std::vector<FirstDecisionBound> first_decision_bounds(const Scenario& s, Step st
     FirstDecisionBound b;
     b.role = role;
     b.k = *first;
-    b.nodes = tree_size_bound(snap);
-    b.moves = attacker_move_count(snap);
+    const DecisionBound bound = decision_bound(snap, s.player(role).planner);
+    b.nodes = bound.nodes;
+    b.moves = bound.moves;
     b.move_bytes = b.moves * kPlannerBytesPerMove;
     const auto agents = static_cast<double>(s.game->graph.agents());
     b.bytes = b.move_bytes + b.nodes * (256.0 + 32.0 * agents * static_cast<double>(s.x0.cols()));

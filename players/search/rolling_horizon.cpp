@@ -101,7 +101,10 @@ Plan RollingHorizonPlanner::plan(const Snapshot& snapshot, int steps) const {
     const LocalView view = local_view(snapshot, best_attack_units(snapshot, options_.moves));
     return to_decision_edges(plan(view.snapshot, steps), view);
   }
-  if (options_.method == PlannerMethod::greedy) return greedy_plan(snapshot, steps);
+  if (options_.method == PlannerMethod::greedy) {
+    check_move_list(snapshot, options_);  // greedy builds the whole list
+    return greedy_plan(snapshot, steps);
+  }
   std::shared_ptr<const MoveTable> moves;
   // A restricted list is the state's own, so it is built afresh rather than kept.
   if (options_.method == PlannerMethod::restricted)
@@ -164,20 +167,6 @@ double subsets_up_to(int n, int k) {
   return total;
 }
 
-}  // namespace
-
-double attacker_move_count(const Snapshot& snapshot) {
-  const GameSpec& g = *snapshot.spec;
-  const std::vector<int> key = attacker_move_key(g, JamGame::attacker_budget(snapshot));
-  const int units = g.mode == AttackMode::node ? g.graph.agents() : g.graph.mask_width();
-  double count = 0.0;
-  for (std::size_t s = 0; s < key.size(); ++s) {
-    const int strong = static_cast<int>(s);
-    count += choose(units, strong) * subsets_up_to(units - strong, key[s]);
-  }
-  return count;
-}
-
 // The search's own accounting (Search::create), stage by stage, after the move list's one node a
 // move. At a node: itself, at most A + 1
 // attacks, and per attack at most R + 1 pairs listed in each of its two games (the reply fixed by
@@ -188,9 +177,8 @@ double attacker_move_count(const Snapshot& snapshot) {
 // opponent's game is solved once, exactly: at most 9 A (R + 1) solves below a node. A defender's
 // node may also solve the opponent's game from itself, and a plan solves again from each
 // committed step.
-double tree_size_bound(const Snapshot& snapshot) {
+double tree_size_bound_with(const Snapshot& snapshot, double moves) {
   const GameSpec& g = *snapshot.spec;
-  const double moves = attacker_move_count(snapshot);
   const Step end = snapshot.k + g.player(snapshot.who).horizon - 1;
   const double budget_d = g.player(Role::defender).energy.supply(end) -
                           snapshot.spent[static_cast<std::size_t>(index(Role::defender))];
@@ -210,6 +198,37 @@ double tree_size_bound(const Snapshot& snapshot) {
   double total = 0.0;
   for (std::size_t d = 1; d <= static_cast<std::size_t>(h); ++d) total += solves[d];
   return moves + total * per_node;
+}
+
+}  // namespace
+
+double attacker_move_count(const Snapshot& snapshot) {
+  const GameSpec& g = *snapshot.spec;
+  const std::vector<int> key = attacker_move_key(g, JamGame::attacker_budget(snapshot));
+  const int units = g.mode == AttackMode::node ? g.graph.agents() : g.graph.mask_width();
+  double count = 0.0;
+  for (std::size_t s = 0; s < key.size(); ++s) {
+    const int strong = static_cast<int>(s);
+    count += choose(units, strong) * subsets_up_to(units - strong, key[s]);
+  }
+  return count;
+}
+
+double tree_size_bound(const Snapshot& snapshot) {
+  return tree_size_bound_with(snapshot, attacker_move_count(snapshot));
+}
+
+DecisionBound decision_bound(const Snapshot& snapshot, const PlannerOptions& options) {
+  if (!snapshot.spec->fits_masks() && !planner_refusal(*snapshot.spec, options.method)) {
+    const LocalView view = local_view(snapshot, best_attack_units(snapshot, options.moves));
+    return decision_bound(view.snapshot, options);
+  }
+  DecisionBound b;
+  b.moves = attacker_move_count(snapshot);
+  if (options.method == PlannerMethod::restricted)
+    b.moves = std::min(b.moves, static_cast<double>(std::max<std::uint64_t>(options.moves, 1)));
+  b.nodes = tree_size_bound_with(snapshot, b.moves);
+  return b;
 }
 
 }  // namespace jamsim

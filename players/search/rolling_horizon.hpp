@@ -77,6 +77,15 @@ class RollingHorizonStrategy final : public Strategy {
 double tree_size_bound(const Snapshot& snapshot);
 // Attacker moves in the decision's move list, counted without building it.
 double attacker_move_count(const Snapshot& snapshot);
+
+// What a decision with these options searches, bounded as above: the moves of the list it builds
+// (restricted: at most `moves` of them) and the nodes of its tree, on the local view it plans on
+// past 64 edges. `moves` is an upper bound for restricted, exact for the others.
+struct DecisionBound {
+  double moves = 0.0;
+  double nodes = 0.0;
+};
+DecisionBound decision_bound(const Snapshot& snapshot, const PlannerOptions& options);
 // Bytes one attacker move holds in the planner's tables, for the memory limit.
 inline constexpr double kPlannerBytesPerMove = 128.0;
 

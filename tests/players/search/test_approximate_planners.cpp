@@ -111,6 +111,20 @@ TEST(GreedyPlanner, IsWhatMethodGreedyPlans) {
   }
 }
 
+// Greedy lists every affordable attack: on 64 edges with a budget of 8 jams that is some 5e9
+// moves, which it must refuse at planner.node_limit before building them, as exact does.
+TEST(GreedyPlanner, RefusesAMoveListPastTheNodeLimitBeforeBuildingIt) {
+  std::vector<Edge> ring;
+  for (int i = 0; i < 64; ++i) ring.push_back({i, (i + 1) % 64});
+  GameSetup setup;
+  setup.attacker = {8.0, 1.0, 1, 1};
+  const auto spec = make_game(setup, Graph(64, ring, std::vector<double>(64, 0.25)));
+  const Snapshot s = make_snapshot(spec, Role::attacker, 0, std::vector<double>(64, 1.0));
+  ASSERT_GT(attacker_move_count(s), 1e9);
+  EXPECT_THROW((void)RollingHorizonPlanner(with_method(PlannerMethod::greedy)).plan(s, 1),
+               PlannerLimitError);
+}
+
 void expect_same_moves(const AttackerMoveList& got, const AttackerMoveList& want,
                        const std::string& where) {
   ASSERT_EQ(got.size(), want.size()) << where;
