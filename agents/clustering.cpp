@@ -41,6 +41,30 @@ std::vector<std::vector<int>> state_groups(const State& x, double tol) {
   return groups;
 }
 
+// Exact, not approximate, in floating point: when the states are one group, every gap between
+// consecutive sorted values of a coordinate is spanned by a linked pair, whose computed distance
+// is at least its computed coordinate difference (rounding is monotone, and sqrt(RN(a^2)) = |a|),
+// which is at least the computed gap; so a gap above tol means several groups. In d = 1 the
+// converse holds too (consecutive sorted agents are then linked). In d > 1 a bounding box whose
+// diagonal is within tol (with a margin far above the norm's rounding) links every pair.
+bool one_state_group(const State& x, double tol) {
+  const Eigen::Index n = x.rows();
+  if (n <= 1) return n == 1;
+  std::vector<double> column(static_cast<std::size_t>(n));
+  double diagonal_squared = 0.0;
+  for (Eigen::Index c = 0; c < x.cols(); ++c) {
+    for (Eigen::Index i = 0; i < n; ++i) column[static_cast<std::size_t>(i)] = x(i, c);
+    std::sort(column.begin(), column.end());
+    for (std::size_t i = 1; i < column.size(); ++i)
+      if (column[i] - column[i - 1] > tol) return false;
+    const double span = column.back() - column.front();
+    diagonal_squared += span * span;
+  }
+  if (x.cols() == 1) return true;
+  if (std::sqrt(diagonal_squared) * (1.0 + 1e-12) <= tol) return true;
+  return state_groups(x, tol).size() == 1;
+}
+
 double default_cluster_tolerance(const State& x0) {
   double largest = 0.0;
   for (Eigen::Index i = 0; i < x0.rows(); ++i)

@@ -283,6 +283,7 @@ void Recorder::write_step(Step k) {
     series_->write_line(row);
   }
   active_history_.push_back(current_.active);
+  if (active_history_.size() > static_cast<std::size_t>(window_)) active_history_.pop_front();
   track_step(k);
   completed_ = k + 1;
   current_ = StepRecord{};
@@ -292,7 +293,7 @@ void Recorder::write_step(Step k) {
 void Recorder::track_step(Step k) {
   summary_.z_final = current_.z;
   summary_.utility_attacker += scenario_.game->attacker_payoff(current_.z, current_.c);
-  if (state_groups(x_, cluster_tol_).size() != 1)
+  if (!one_state_group(x_, cluster_tol_))
     summary_.consensus_step.reset();
   else if (!summary_.consensus_step)
     summary_.consensus_step = k;
@@ -323,11 +324,9 @@ void Recorder::finish(Kernel& kernel) {
   summary_.error = kernel.failure();
   summarise_window();
   const auto window = static_cast<std::size_t>(window_);
-  const std::size_t from = active_history_.size() > window ? active_history_.size() - window : 0;
   // After no step the union has no edge: every agent is its own cluster (MODEL.md section 9).
-  summary_.clusters = union_clusters(
-      graph, std::vector<EdgeSet>(active_history_.begin() + static_cast<std::ptrdiff_t>(from),
-                                  active_history_.end()));
+  summary_.clusters =
+      union_clusters(graph, std::vector<EdgeSet>(active_history_.begin(), active_history_.end()));
   const double tol = cluster_tol_;
   summary_.cluster_tol = tol;
   summary_.state_groups = state_groups(x_, tol);

@@ -2,6 +2,7 @@
 // series, and computes the end-of-run summary. It only listens; it never changes the run.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <deque>
@@ -70,6 +71,9 @@ class Recorder final : public Process {
   void finish(Kernel& kernel) override;
 
   const RunSummary& summary() const { return summary_; }
+  // How many steps' sets the recorder holds for the summary: at most window + 1 however long the
+  // run (its memory is O(window (n + m)), not O(steps m)).
+  std::size_t retained_steps() const { return std::max(active_history_.size(), recent_.size()); }
 
  private:
   struct StepRecord {
@@ -108,8 +112,8 @@ class Recorder final : public Process {
   std::array<double, 2> supply_{};
   double wasted_ = 0.0;
   State x_;
-  std::vector<EdgeSet> active_history_;
-  std::deque<RecentStep> recent_;  // the last window + 1 steps
+  std::deque<EdgeSet> active_history_;  // the last window steps' active sets
+  std::deque<RecentStep> recent_;       // the last window + 1 steps
   Step window_;
   double cluster_tol_;
   Step completed_ = 0;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "agents/clustering.hpp"
+#include "agents/random.hpp"
 #include "support/graphs.hpp"
 
 namespace jamsim {
@@ -64,6 +65,45 @@ TEST(Clustering, StateGroupsUseTheEuclideanNorm) {
   EXPECT_THAT(state_groups(x, 4.99), ElementsAre(ElementsAre(0), ElementsAre(1, 2)));
   // Not the sum of coordinate distances (7) nor the largest coordinate distance (4).
   EXPECT_THAT(state_groups(x, 4.2), ElementsAre(ElementsAre(0), ElementsAre(1, 2)));
+}
+
+// one_state_group is what a run asks at every step instead of state_groups(...).size() == 1:
+// it must give the same answer on every input, ties at exactly tol included.
+TEST(Clustering, OneStateGroupAgreesWithStateGroups) {
+  SplitMix64 rng(11);
+  for (int trial = 0; trial < 400; ++trial) {
+    const auto n = static_cast<Eigen::Index>(1 + rng.next() % 12);
+    const auto d = static_cast<Eigen::Index>(1 + rng.next() % 3);
+    State x(n, d);
+    // Values on a coarse grid (so that distances of exactly tol happen), some spread wide.
+    const double scale = trial % 4 == 0 ? 10.0 : 1.0;
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index c = 0; c < d; ++c)
+        x(i, c) = scale * static_cast<double>(rng.next() % 9) / 4.0;
+    for (const double tol : {0.0, 0.25, 0.5, 0.75, 1.0, 1.5, 3.0, 100.0})
+      EXPECT_EQ(one_state_group(x, tol), state_groups(x, tol).size() == 1)
+          << "trial " << trial << " tol " << tol << "\n"
+          << x;
+  }
+}
+
+TEST(Clustering, OneStateGroupOnHandCases) {
+  // A chain: each link within tol, the ends not.
+  EXPECT_TRUE(one_state_group(column({0.0, 0.5, 1.0}), 0.5));
+  EXPECT_FALSE(one_state_group(column({0.0, 0.5, 1.0, 3.0}), 0.6));
+  EXPECT_TRUE(one_state_group(column({7.0}), 0.0));
+  EXPECT_FALSE(one_state_group(State(0, 1), 1.0));  // no agent: no group, as state_groups says
+  // d = 2, no coordinate gap, box diagonal above tol: the pairs decide. (0,0)-(1,1) is sqrt(2)
+  // apart, (0,1) links both at distance 1.
+  State x(3, 2);
+  x << 0, 0,  //
+      1, 1,   //
+      0, 1;
+  EXPECT_TRUE(one_state_group(x, 1.0));
+  State y(2, 2);
+  y << 0, 0,  //
+      1, 1;
+  EXPECT_FALSE(one_state_group(y, 1.0));
 }
 
 TEST(Clustering, DefaultClusterTolerance) {
