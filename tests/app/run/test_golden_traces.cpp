@@ -2,6 +2,9 @@
 // and the paper's two cases step by step against MODEL.md's own sequences (tests/golden/model/).
 // To regenerate the traces on purpose after a deliberate change of behaviour or format:
 //   JAMSIM_REGENERATE_GOLDEN=1 build/tests/test_golden_traces   (then review the git diff)
+// A trace of more than kMaxGoldenBytes (the kernel-scale scenario's is some 20 MB) is kept as its
+// digest, NAME.trace.sha1 ("SHA1 BYTES LINES"): still byte for byte, but a change shows only as a
+// new digest, so compare the traces themselves with `jamsim trace diff` before committing one.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -11,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "app/trace/recorder.hpp"
 #include "support/param_names.hpp"
 #include "support/run.hpp"
 
@@ -22,6 +26,7 @@ using nlohmann::json;
 
 const fs::path kRoot = JAMSIM_SOURCE_DIR;
 const fs::path kGoldenTraces = kRoot / "tests" / "golden" / "traces";
+constexpr std::size_t kMaxGoldenBytes = std::size_t{1} << 20;  // no committed file is larger
 
 // The stems of the files in `dir` whose names end in `suffix`, sorted: the golden list is what
 // is on disk, so a scenario added or a golden file left behind cannot go unnoticed.
@@ -58,14 +63,41 @@ test::TraceRun run_shipped(const std::string& name) {
 
 class ShippedScenario : public ::testing::TestWithParam<std::string> {};
 
+// "SHA1 BYTES LINES" of a trace's bytes, as written to a file.
+std::string digest_line(const std::vector<std::string>& lines) {
+  std::string text;
+  for (const std::string& line : lines) text += line + "\n";
+  return sha1_hex(text) + " " + std::to_string(text.size()) + " " + std::to_string(lines.size());
+}
+
+bool has_golden(const std::string& name) {
+  return fs::exists(kGoldenTraces / (name + ".trace.jsonl")) ||
+         fs::exists(kGoldenTraces / (name + ".trace.sha1"));
+}
+
 TEST_P(ShippedScenario, TraceMatchesGolden) {
   const std::string name = GetParam();
   const auto run = run_shipped(name);
   const fs::path golden = kGoldenTraces / (name + ".trace.jsonl");
+  const fs::path digest = kGoldenTraces / (name + ".trace.sha1");
   if (std::getenv("JAMSIM_REGENERATE_GOLDEN") != nullptr) {
-    std::ofstream out(golden);
-    for (const std::string& line : run.lines) out << line << "\n";
-    GTEST_SKIP() << "regenerated " << golden;
+    std::size_t bytes = 0;
+    for (const std::string& line : run.lines) bytes += line.size() + 1;
+    fs::remove(bytes > kMaxGoldenBytes ? golden : digest);
+    if (bytes > kMaxGoldenBytes) {
+      std::ofstream(digest) << digest_line(run.lines) << "\n";
+    } else {
+      std::ofstream out(golden);
+      for (const std::string& line : run.lines) out << line << "\n";
+    }
+    GTEST_SKIP() << "regenerated " << name;
+  }
+  if (fs::exists(digest)) {
+    const auto expected = read_lines(digest);
+    ASSERT_EQ(expected.size(), 1u) << digest;
+    ASSERT_EQ(digest_line(run.lines), expected[0])
+        << name << ": the trace is no longer the one " << digest << " names";
+    return;
   }
   ASSERT_TRUE(fs::exists(golden)) << golden << " is missing; regenerate on purpose";
   const auto expected = read_lines(golden);
@@ -82,15 +114,23 @@ TEST(ShippedScenarios, EveryScenarioFileHasAGoldenTrace) {
   const auto scenarios = shipped_scenarios();
   ASSERT_FALSE(scenarios.empty()) << "no scenarios/*.yaml under " << kRoot;
   for (const std::string& name : scenarios)
-    EXPECT_TRUE(fs::exists(kGoldenTraces / (name + ".trace.jsonl")))
-        << "scenarios/" << name << ".yaml has no golden trace";
+    EXPECT_TRUE(has_golden(name)) << "scenarios/" << name << ".yaml has no golden trace";
 }
 
 TEST(ShippedScenarios, EveryGoldenTraceHasItsScenario) {
   // A golden file whose scenario was renamed or removed would otherwise never be compared.
-  for (const std::string& name : stems(kGoldenTraces, ".trace.jsonl"))
-    EXPECT_TRUE(fs::exists(kRoot / "scenarios" / (name + ".yaml")))
-        << "tests/golden/traces/" << name << ".trace.jsonl has no scenarios/" << name << ".yaml";
+  for (const std::string suffix : {".trace.jsonl", ".trace.sha1"})
+    for (const std::string& name : stems(kGoldenTraces, suffix))
+      EXPECT_TRUE(fs::exists(kRoot / "scenarios" / (name + ".yaml")))
+          << "tests/golden/traces/" << name << suffix << " has no scenarios/" << name << ".yaml";
+}
+
+TEST(ShippedScenarios, NoScenarioHasBothAGoldenTraceAndADigest) {
+  // Which one the comparison reads would otherwise depend on the order of the checks.
+  for (const std::string& name : shipped_scenarios())
+    EXPECT_FALSE(fs::exists(kGoldenTraces / (name + ".trace.jsonl")) &&
+                 fs::exists(kGoldenTraces / (name + ".trace.sha1")))
+        << name;
 }
 
 class ModelSequence : public ::testing::TestWithParam<std::string> {};
