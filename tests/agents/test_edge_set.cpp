@@ -3,6 +3,7 @@
 // past 64 elements.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -79,6 +80,50 @@ TEST(EdgeSet, IteratesInAscendingOrder) {
   std::vector<int> seen;
   EdgeSet::from_list({200, 3, 64, 127, 128}, 201).for_each([&](int i) { seen.push_back(i); });
   EXPECT_EQ(seen, (std::vector<int>{3, 64, 127, 128, 200}));
+}
+
+// A set of capacity up to 64 is kept inline, a larger one on the heap: every operation between the
+// two kinds, and across the 64 boundary as a set grows, must be that of their member lists.
+TEST(EdgeSet, InlineAndHeapSetsAgreeWithTheirMemberLists) {
+  std::mt19937_64 rng(18);
+  auto draw = [&](int size) {
+    std::vector<int> members;
+    for (int i = 0; i < size; ++i)
+      if (rng() % 3 == 0) members.push_back(i);
+    return members;
+  };
+  // Integer order of the members' bits: the larger highest differing member wins.
+  auto less = [](std::vector<int> a, std::vector<int> b) {
+    return std::lexicographical_compare(a.rbegin(), a.rend(), b.rbegin(), b.rend());
+  };
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int na = static_cast<int>(rng() % 131);
+    const int nb = trial % 2 == 0 ? na : static_cast<int>(rng() % 131);
+    const std::vector<int> la = draw(na);
+    const std::vector<int> lb = draw(nb);
+    const EdgeSet a = EdgeSet::from_list(la, na);
+    const EdgeSet b = EdgeSet::from_list(lb, nb);
+    std::vector<int> u, i, d;
+    std::set_union(la.begin(), la.end(), lb.begin(), lb.end(), std::back_inserter(u));
+    std::set_intersection(la.begin(), la.end(), lb.begin(), lb.end(), std::back_inserter(i));
+    std::set_difference(la.begin(), la.end(), lb.begin(), lb.end(), std::back_inserter(d));
+    ASSERT_EQ((a | b).to_list(), u) << na << " " << nb;
+    ASSERT_EQ((a & b).to_list(), i) << na << " " << nb;
+    ASSERT_EQ((a - b).to_list(), d) << na << " " << nb;
+    ASSERT_EQ(a == b, la == lb);
+    ASSERT_EQ(a < b, less(la, lb));
+    ASSERT_EQ(a.is_subset_of(b), d.empty());
+    ASSERT_EQ(a.count(), static_cast<int>(la.size()));
+    ASSERT_EQ(a.size(), na);
+    // Growing one element at a time across 64 keeps the members.
+    EdgeSet grown;
+    for (const int e : la) grown.set(e);
+    ASSERT_EQ(grown, a);
+    ASSERT_EQ(grown.to_list(), la);
+    if (la.empty() || la.back() < 64) {
+      ASSERT_EQ(EdgeSet::from_mask(a.to_mask(), na), a);
+    }
+  }
 }
 
 }  // namespace
