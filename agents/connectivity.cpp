@@ -120,9 +120,12 @@ int node_connectivity(const Graph& graph) {
   }
   // Menger: the fewest nodes separating s from t (not adjacent) is the most internally disjoint
   // s-t paths, a max flow once every node v is split into v_in = 2v -> v_out = 2v + 1 of capacity
-  // 1. Only a complete graph has no such pair, and nothing disconnects it.
+  // 1. Only a complete graph has no such pair, and nothing disconnects it. Sources past the best
+  // cut found are not needed (Even, 1975): a smallest cut S leaves out one of agents 0..|S|; the
+  // first it leaves out, s, is separated by S from some t > s, so the pair (s, t) finds |S|. That
+  // takes (kappa + 1) n flows instead of n^2 / 2 (at 1,000 agents, seconds instead of minutes).
   int best = n - 1;
-  for (int s = 0; s < n; ++s)
+  for (int s = 0; s < n && s <= best; ++s)
     for (int t = s + 1; t < n; ++t) {
       if (adjacent[static_cast<std::size_t>(s)][static_cast<std::size_t>(t)]) continue;
       FlowNetwork net(2 * n);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <random>
 #include <vector>
@@ -243,6 +244,50 @@ TEST(Connectivity, LargestThetaIsQuick) {
   EXPECT_EQ(theta->back(), kMaxThetaAgents);
   EXPECT_EQ((*nodes)[1], 3);
   EXPECT_LT(seconds, 20.0);
+}
+
+// Node connectivity by its definition on small random graphs: the fewest agents whose deletion
+// leaves at least two agents disconnected (n - 1 when none does), by every subset of agents. It
+// guards the planner-free shortcut of node_connectivity (sources past the best cut are skipped).
+TEST(Connectivity, NodeConnectivityIsTheSmallestSeparatingSetOfAgents) {
+  std::mt19937 rng(20261218);
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = std::uniform_int_distribution<int>(2, 9)(rng);
+    const double p = std::uniform_real_distribution<double>(0.2, 1.0)(rng);
+    std::vector<Edge> edges;
+    for (int u = 0; u < n; ++u)
+      for (int v = u + 1; v < n; ++v)
+        if (v == u + 1 || std::bernoulli_distribution(p)(rng)) edges.push_back({u, v});
+    const Graph g(n, edges, std::vector<double>(edges.size(), 0.5 / n));
+    int want = n - 1;
+    for (unsigned removed = 0; removed < (1u << n); ++removed) {
+      const int size = std::popcount(removed);
+      if (size >= want || n - size < 2) continue;
+      std::vector<int> label(static_cast<std::size_t>(n));
+      for (int v = 0; v < n; ++v) label[static_cast<std::size_t>(v)] = v;
+      for (bool changed = true; changed;) {
+        changed = false;
+        for (const Edge& e : edges) {
+          if (((removed >> e.u) & 1u) != 0 || ((removed >> e.v) & 1u) != 0) continue;
+          int& a = label[static_cast<std::size_t>(e.u)];
+          int& b = label[static_cast<std::size_t>(e.v)];
+          if (a != b) {
+            a = b = std::min(a, b);
+            changed = true;
+          }
+        }
+      }
+      int first = -1;
+      bool split = false;
+      for (int v = 0; v < n; ++v) {
+        if (((removed >> v) & 1u) != 0) continue;
+        if (first < 0) first = label[static_cast<std::size_t>(v)];
+        split = split || label[static_cast<std::size_t>(v)] != first;
+      }
+      if (split) want = size;
+    }
+    EXPECT_EQ(node_connectivity(g), want) << "trial " << trial << ", n " << n;
+  }
 }
 
 }  // namespace
