@@ -155,7 +155,8 @@ inline Mask largest_reply(const MoveLinks& links, int fit) {
 // inner loop.
 [[gnu::noinline]] inline double disagreement_of(const double* x, int n, Eigen::Index d) {
   const auto rows = static_cast<std::size_t>(n);
-  if (n > kPairwiseDisagreementAgents) return centred_disagreement(x, rows, d);
+  if (n > kPairwiseDisagreementAgents) [[unlikely]]
+    return centred_disagreement(x, rows, d);
   double z = 0.0;
   if (d == 1) {
     for (std::size_t i = 0; i < rows; ++i) {
@@ -189,6 +190,19 @@ inline bool at_consensus(const double* x, int n, Eigen::Index d) {
   return true;
 }
 
+// The edges a local view holds up (players/search/local_game.hpp), one column: apart from the
+// masked edges' loop, which a graph of at most 64 edges runs alone.
+[[gnu::noinline]] inline void apply_held_edges(const Tables& rules, const double* xc, double* nc) {
+  for (std::size_t e = rules.held_from; e < rules.edges.size(); ++e) {
+    const auto u = static_cast<std::size_t>(rules.edges[e].u);
+    const auto v = static_cast<std::size_t>(rules.edges[e].v);
+    const double a = rules.weight[e];
+    const double diff = xc[v] - xc[u];
+    nc[u] += a * diff;
+    nc[v] -= a * diff;
+  }
+}
+
 struct StagePayoff {
   double payoff;
   double z;
@@ -206,17 +220,18 @@ StagePayoff stage_payoff(const Tables& rules, const double* x, Mask active, doub
   for (Eigen::Index col = 0; col < rules.d; ++col) {
     const double* xc = x + static_cast<std::size_t>(col) * rows;
     double* nc = next + static_cast<std::size_t>(col) * rows;
-    auto update = [&](std::size_t e) {
-      const auto u = static_cast<std::size_t>(rules.edges[e].u);
-      const auto v = static_cast<std::size_t>(rules.edges[e].v);
-      const double a = rules.weight[e];
+    for_each_bit(active, [&](int e) {
+      const auto ei = static_cast<std::size_t>(e);
+      const auto u = static_cast<std::size_t>(rules.edges[ei].u);
+      const auto v = static_cast<std::size_t>(rules.edges[ei].v);
+      const double a = rules.weight[ei];
       const double diff = xc[v] - xc[u];
       nc[u] += a * diff;
       nc[v] -= a * diff;
-    };
-    for_each_bit(active, [&](int e) { update(static_cast<std::size_t>(e)); });
+    });
     // A local view's held edges, after the masked ones as consensus_step's Mask form has them.
-    for (std::size_t e = rules.held_from; e < rules.edges.size(); ++e) update(e);
+    if (rules.held_from < rules.edges.size()) [[unlikely]]
+      apply_held_edges(rules, xc, nc);
   }
   const double z = disagreement_of(next, n, rules.d);
   const double cg = rules.needs_group_index ? group_index(active) : 0.0;
