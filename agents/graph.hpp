@@ -41,6 +41,11 @@ class Graph {
   int mask_width() const { return mask_width_ < 0 ? edge_count() : mask_width_; }
   // Precondition: 0 <= width <= min(edge_count(), 64).
   void narrow_masks(int width) { mask_width_ = width; }
+  // The agents a node mask names (node attacks: agents 0 .. node_mask_width() - 1), the whole graph
+  // unless a local view narrows it to the agents it may attack.
+  int node_mask_width() const { return node_mask_width_ < 0 ? n_ : node_mask_width_; }
+  // Precondition: 0 <= width <= min(agents(), 64).
+  void narrow_node_masks(int width) { node_mask_width_ = width; }
   // The planner's form (precondition: mask_width() at most 64).
   Mask all_edges_mask() const { return low_bits(mask_width()); }
   // Edges adjacent to a node (the set a node attack jams).
@@ -74,7 +79,8 @@ class Graph {
 
  private:
   int n_ = 0;
-  int mask_width_ = -1;  // the whole graph
+  int mask_width_ = -1;       // the whole graph
+  int node_mask_width_ = -1;  // every agent
   std::vector<Edge> edges_;
   std::vector<double> weights_;
   template <class EachEdge>

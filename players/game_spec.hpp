@@ -83,11 +83,15 @@ struct GameSpec {
   }
   // Whether the exact planner's 64-bit masks hold this game's sets: at most 64 edges named by
   // masks (graph.mask_width(): a local view holds the others up), and in node mode at most 64
-  // nodes and 64 edges in all (a node attack jams every edge at its node).
+  // agents named by node masks (graph.node_mask_width(): a view attacks only those, and masks
+  // every edge at them).
   bool fits_masks() const {
-    if (mode == AttackMode::node)
-      return graph.edge_count() <= kMaxMaskBits && graph.agents() <= kMaxMaskBits;
-    return graph.mask_width() <= kMaxMaskBits;
+    return graph.mask_width() <= kMaxMaskBits &&
+           (mode != AttackMode::node || graph.node_mask_width() <= kMaxMaskBits);
+  }
+  // The units an attack names: masked edges, or in node mode masked agents.
+  int attack_units() const {
+    return mode == AttackMode::node ? graph.node_mask_width() : graph.mask_width();
   }
 
   // Stage payoff of the attacker, u^A = a z - b c; the defender's is its negative.

@@ -72,7 +72,7 @@ int fits(double budget, double unit) {
 }  // namespace
 
 std::vector<int> attacker_move_key(const GameSpec& g, double budget) {
-  const int units = g.mode == AttackMode::node ? g.graph.agents() : g.graph.mask_width();
+  const int units = g.attack_units();
   std::vector<int> key;
   const int strong = std::min(units, fits(budget, g.cost_strong));
   for (int s = 0; s <= strong; ++s)
@@ -106,7 +106,7 @@ AttackerMoveList attacker_moves_within(const GameSpec& g, const std::vector<int>
 
 std::shared_ptr<const AttackerMoveList> build_attacker_moves(const GameSpec& g,
                                                              const std::vector<int>& key) {
-  const int units = g.mode == AttackMode::node ? g.graph.agents() : g.graph.mask_width();
+  const int units = g.attack_units();
   return std::make_shared<const AttackerMoveList>(attacker_moves_within(g, key, low_bits(units)));
 }
 

@@ -118,13 +118,13 @@ std::vector<double> attack_unit_scores(const Snapshot& snapshot) {
     edge_score[static_cast<std::size_t>(e)] = graph.weight(e) * spread * cut;
   }
   if (g.mode == AttackMode::edge) return edge_score;
+  // A local view masks every edge at the agents it may attack, and numbers those agents first.
   std::vector<double> agent_score(static_cast<std::size_t>(graph.agents()), 0.0);
-  for (int e = 0; e < graph.edge_count(); ++e) {
-    agent_score[static_cast<std::size_t>(graph.edge(e).u)] +=
-        edge_score[static_cast<std::size_t>(e)];
-    agent_score[static_cast<std::size_t>(graph.edge(e).v)] +=
-        edge_score[static_cast<std::size_t>(e)];
+  for (std::size_t e = 0; e < edge_score.size(); ++e) {
+    agent_score[static_cast<std::size_t>(graph.edge(static_cast<int>(e)).u)] += edge_score[e];
+    agent_score[static_cast<std::size_t>(graph.edge(static_cast<int>(e)).v)] += edge_score[e];
   }
+  agent_score.resize(static_cast<std::size_t>(graph.node_mask_width()));
   return agent_score;
 }
 

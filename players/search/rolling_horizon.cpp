@@ -75,21 +75,19 @@ void check_move_list(const Snapshot& snapshot, const PlannerOptions& options) {
 }  // namespace
 
 std::optional<std::string> planner_refusal(const GameSpec& g, PlannerMethod method) {
-  if (g.fits_masks()) return std::nullopt;
-  if (g.mode == AttackMode::node)
-    return "in node mode every planner method plays in 64-bit masks: at most 64 agents and 64 "
+  if (g.fits_masks() || method != PlannerMethod::exact) return std::nullopt;
+  const bool nodes = g.mode == AttackMode::node;
+  const std::string others =
+      std::string("Methods restricted and greedy plan past ") + (nodes ? "them" : "64 edges") +
+      ", on a local view of the units their moves use (docs/planner.md, \"Past 64 edges\"): "
+      "give this player planner: {method: restricted}";
+  if (nodes)
+    return "planner method exact plays in 64-bit masks: in node mode at most 64 agents and 64 "
            "edges; this graph has " +
            std::to_string(g.graph.agents()) + " agents and " +
-           std::to_string(g.graph.edge_count()) +
-           " edges. Planning node attacks on larger graphs is not built yet: such a player can be "
-           "scripted, none, or an external peer without a rolling-horizon fallback";
-  if (method != PlannerMethod::exact) return std::nullopt;
+           std::to_string(g.graph.edge_count()) + " edges. " + others;
   return "planner method exact plays in 64-bit masks: at most 64 edges; this graph has " +
-         std::to_string(g.graph.edge_count()) +
-         " edges. Methods restricted and greedy plan past 64 edges, on a local view of the edges "
-         "their "
-         "moves use (docs/planner.md, \"Past 64 edges\"): give this player planner: {method: "
-         "restricted}";
+         std::to_string(g.graph.edge_count()) + " edges. " + others;
 }
 
 Plan RollingHorizonPlanner::plan(const Snapshot& snapshot, int steps) const {
@@ -205,7 +203,7 @@ double tree_size_bound_with(const Snapshot& snapshot, double moves) {
 double attacker_move_count(const Snapshot& snapshot) {
   const GameSpec& g = *snapshot.spec;
   const std::vector<int> key = attacker_move_key(g, JamGame::attacker_budget(snapshot));
-  const int units = g.mode == AttackMode::node ? g.graph.agents() : g.graph.mask_width();
+  const int units = g.attack_units();
   double count = 0.0;
   for (std::size_t s = 0; s < key.size(); ++s) {
     const int strong = static_cast<int>(s);

@@ -33,9 +33,9 @@ struct NodeResult {
   Mask recover = 0;    // defender's move at this stage (its reply to `attack`)
 };
 
-// Why `method` cannot plan this game, nullopt when it can: exact plays in 64-bit masks; restricted
-// and greedy plan past 64 edges on a local view (players/search/local_game.hpp); node mode stays
-// within 64 agents and 64 edges for every method. The loader refuses such a scenario with it.
+// Why `method` cannot plan this game, nullopt when it can: exact plays in 64-bit masks (64 edges,
+// and 64 agents in node mode); restricted and greedy plan past them on a local view
+// (players/search/local_game.hpp). The loader refuses such a scenario with it.
 std::optional<std::string> planner_refusal(const GameSpec& spec, PlannerMethod method);
 
 class PlannerThreads;

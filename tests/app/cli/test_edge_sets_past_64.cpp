@@ -212,6 +212,36 @@ defender:
   }
 }
 
+TEST(EdgeSetsPast64, ARestrictedNodeAttackerPlansPast64AgentsAndTargetsTheOutlier) {
+  const TempDir dir;
+  RunCommand cmd;
+  cmd.scenario =
+      write(dir, "node.yaml", "name: ring\nsteps: 4\n" + ring_with_one_outlier() + R"(attacker:
+  mode: node
+  strategy: rolling-horizon
+  energy: {kappa: 2, rho: 1}
+  cost: {normal: 1, strong: 2}
+  horizon: 2
+  planner: {method: restricted, moves: 8}
+defender:
+  strategy: rolling-horizon
+  energy: {kappa: 1, rho: 1}
+  cost: {recover: 1}
+  horizon: 1
+  planner: {method: restricted, moves: 8}
+)");
+  cmd.trace = dir.file("node.trace.jsonl");
+  const Ran r = test::run(cmd);
+  ASSERT_EQ(r.status, kExitOk) << r.err;
+  const std::vector<Json> steps = steps_of(cmd.trace);
+  ASSERT_EQ(steps.size(), 4u);
+  const Json& first = steps[0];
+  const Json nodes = first["normal_nodes"].size() ? first["normal_nodes"] : first["strong_nodes"];
+  ASSERT_EQ(nodes.size(), 1u) << first;
+  EXPECT_TRUE(nodes[0] == 79 || nodes[0] == 80 || nodes[0] == 81)
+      << "the agents at the spread: " << nodes;
+}
+
 TEST(EdgeSetsPast64, PlanRepliesAndSwarmMessagesCarryEdgeIndicesPast64) {
   const Scenario s = parse_scenario(scenario(ring(100) + kScripted), "ring.yaml");
   Snapshot snap;

@@ -216,9 +216,8 @@ std::vector<ErrorCase> cases() {
            "attacker:\n  mode: node\n  strategy: none\ndefender:\n  strategy: rolling-horizon\n"
            "  energy: {kappa: 3, rho: 1}\n  cost: {recover: 1}\n  horizon: 2\n",
        "defender.strategy", 12,
-       "in node mode every planner method plays in 64-bit masks: at most 64 agents and 64 edges; "
-       "this graph has 65 agents and 64 edges. Planning node attacks on larger graphs is not built "
-       "yet"},
+       "planner method exact plays in 64-bit masks: in node mode at most 64 agents and 64 edges; "
+       "this graph has 65 agents and 64 edges. Methods restricted and greedy plan past them"},
 
       // ----- network: weights and x0
       {"WeightsLength", kTop + R"(network:

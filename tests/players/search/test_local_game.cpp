@@ -1,7 +1,8 @@
 // The planner's local view of a graph past its 64-bit masks (players/search/local_game.hpp): its
 // stages are the whole graph's stages over the masked edges with every other edge held up, the
-// fast rules agree with it bit for bit, the opponent's known moves are always masked, and the
-// methods that plan past 64 edges (restricted, greedy) give legal plans whatever the threads.
+// fast rules agree with it bit for bit, node mode attacks the whole graph's agents through it, the
+// opponent's known moves are always masked, and the methods that plan past 64 edges and agents
+// (restricted, greedy) give legal plans whatever the threads, in edge and node mode.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -49,16 +50,22 @@ Graph random_graph(std::mt19937& rng, int n, int m) {
   return Graph(n, edges, weights);
 }
 
-Snapshot random_decision(std::mt19937& rng, int n, int m, Role who) {
+Snapshot random_decision(std::mt19937& rng, int n, int m, Role who,
+                         AttackMode mode = AttackMode::edge) {
   test::GameSetup setup;
   setup.attacker = {2.0, 1.5, 2, 1};
   setup.defender = {1.0, 1.0, 2, 2};
   setup.b = pick(rng, 0, 1) == 0 ? 0.0 : 0.5;
+  setup.mode = mode;
   std::vector<double> x(static_cast<std::size_t>(n));
   for (double& v : x) v = uniform(rng, 0.0, 10.0);
   const auto spec = test::make_game(setup, random_graph(rng, n, m));
   Action now;
-  if (who == Role::defender) {
+  if (who == Role::defender && mode == AttackMode::node) {
+    EdgeSet target(n);
+    target.set(pick(rng, 0, n - 1));
+    now = spec->node_attack(target, EdgeSet(n));
+  } else if (who == Role::defender) {
     now.normal = EdgeSet(spec->graph.edge_count());
     now.strong = EdgeSet(spec->graph.edge_count());
     now.normal.set(pick(rng, 0, spec->graph.edge_count() - 1));
@@ -109,6 +116,58 @@ TEST(LocalView, ItsStagesAreTheWholeGraphsStagesOverTheMaskedEdges) {
       EXPECT_EQ(got.c, whole.group_index(active)) << "trial " << trial;
     }
   }
+}
+
+// In node mode the view numbers the agents it may attack first and masks every edge at them: its
+// node attacks are the whole graph's node attacks on those agents, stage for stage.
+TEST(LocalView, InNodeModeItsStagesAreTheWholeGraphsStagesOnTheAgentsItMayAttack) {
+  std::mt19937 rng(20261221);
+  int narrowed = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const int n = pick(rng, 4, 90);
+    const Role who = trial % 2 == 0 ? Role::attacker : Role::defender;
+    const Snapshot s = random_decision(rng, n, pick(rng, n - 1, 2 * n), who, AttackMode::node);
+    std::vector<int> units;
+    for (int i = 0; i < 12; ++i) units.push_back(pick(rng, 0, n - 1));
+    const LocalView view = local_view(s, units);
+    const Graph& local = view.snapshot.spec->graph;
+    narrowed += local.node_mask_width() < n ? 1 : 0;
+    ASSERT_LE(local.mask_width(), 64);
+    ASSERT_LE(local.node_mask_width(), 13);
+    const JamGame game(view.snapshot);
+    for (int move = 0; move < 8; ++move) {
+      const Mask agents = low_bits(local.node_mask_width());
+      const Mask strong_nodes = std::uniform_int_distribution<Mask>(0, agents)(rng) &
+                                std::uniform_int_distribution<Mask>(0, agents)(rng);
+      const Mask normal_nodes = std::uniform_int_distribution<Mask>(0, agents)(rng) & ~strong_nodes;
+      const MaskAction attack = view.snapshot.spec->node_attack(normal_nodes, strong_nodes);
+      const Mask recover = std::uniform_int_distribution<Mask>(0, local.all_edges_mask())(rng);
+      State next;
+      const StageOutcome got = game.stage(view.snapshot.x, attack, recover, next);
+      // The same attack on the whole graph, named by its own agents.
+      EdgeSet normal_agents(n);
+      EdgeSet strong_agents(n);
+      for_each_bit(normal_nodes, [&](int v) {
+        normal_agents.set(view.global_agent[static_cast<std::size_t>(v)]);
+      });
+      for_each_bit(strong_nodes, [&](int v) {
+        strong_agents.set(view.global_agent[static_cast<std::size_t>(v)]);
+      });
+      const Action whole = s.spec->node_attack(normal_agents, strong_agents);
+      ASSERT_EQ(from_view(attack.normal, view), whole.normal) << "trial " << trial;
+      ASSERT_EQ(from_view(attack.strong, view), whole.strong) << "trial " << trial;
+      const EdgeSet active =
+          s.spec->link.active(whole.normal, whole.strong, from_view(recover, view));
+      State want;
+      consensus_step(s.spec->graph, active, s.x, want);
+      for (int i = 0; i < n; ++i)
+        EXPECT_NEAR(next(i, 0), want(view.global_agent[static_cast<std::size_t>(i)], 0), 1e-12)
+            << "trial " << trial;
+      EXPECT_NEAR(got.z, disagreement(want), 1e-9 * (1.0 + got.z));
+      EXPECT_EQ(got.c, s.spec->graph.group_index(active)) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(narrowed, 10);
 }
 
 TEST(LocalView, FastRulesMatchItsJamGameBitForBit) {
@@ -171,9 +230,10 @@ TEST(LocalView, TheOpponentsKnownMovesAreAlwaysMaskedAndPlansComeBackInTheGraphs
 
 TEST(LocalView, MethodsPast64EdgesPlanLegallyAndAgreeOnAnyThreadCount) {
   std::mt19937 rng(20261220);
-  for (int trial = 0; trial < 6; ++trial) {
+  for (int trial = 0; trial < 8; ++trial) {
     const Role who = trial % 2 == 0 ? Role::attacker : Role::defender;
-    const Snapshot s = random_decision(rng, 100, 300, who);
+    const AttackMode mode = trial % 4 < 2 ? AttackMode::edge : AttackMode::node;
+    const Snapshot s = random_decision(rng, 100, 300, who, mode);
     ASSERT_GT(s.spec->graph.edge_count(), 64);
     for (const PlannerMethod method : {PlannerMethod::restricted, PlannerMethod::greedy}) {
       PlannerOptions one;
