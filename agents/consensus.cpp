@@ -19,6 +19,25 @@ void step_over(const Graph& graph, EachEdge&& each_edge, const State& current, S
   });
 }
 
+// Centred on agent 0 first: agents that agree exactly then give exactly 0, as the pairs do (the
+// planner's shortcut at consensus relies on it), and the shift keeps the sums small.
+double centred_disagreement(const double* x, std::size_t n, Eigen::Index d) {
+  double z = 0.0;
+  for (Eigen::Index c = 0; c < d; ++c) {
+    const double* xc = x + static_cast<std::size_t>(c) * n;
+    double sum = 0.0;
+    for (std::size_t i = 0; i < n; ++i) sum += xc[i] - xc[0];
+    const double mean = sum / static_cast<double>(n);
+    double spread = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double dev = (xc[i] - xc[0]) - mean;
+      spread += dev * dev;
+    }
+    z += static_cast<double>(n) * spread;
+  }
+  return z;
+}
+
 }  // namespace
 
 void consensus_step(const Graph& graph, Mask active, const State& current, State& next) {
@@ -37,13 +56,15 @@ void consensus_step(const Graph& graph, const EdgeSet& active, const State& curr
 }
 
 double disagreement(const State& x) {
-  // On the column-major data, in the order i, j > i, column: the planner's disagreement_of
-  // (players/search/fast_rules.hpp) sums in the same order, so both give the same double. The
-  // sum stays in a register here, where Eigen's accessors made every addition wait for a store.
-  const auto n = static_cast<std::size_t>(x.rows());
-  const Eigen::Index d = x.cols();
-  const double* data = x.data();
-  if (x.rows() > kPairwiseDisagreementAgents) return centred_disagreement(data, n, d);
+  return disagreement(x.data(), static_cast<std::size_t>(x.rows()), x.cols());
+}
+
+// In the order i, j > i, column, on the column-major data, the sum kept in a register (Eigen's
+// accessors made every addition wait for a store). The planner's fast stage calls this same
+// function, so both give the same double.
+double disagreement(const double* data, std::size_t n, Eigen::Index d) {
+  if (n > static_cast<std::size_t>(kPairwiseDisagreementAgents))
+    return centred_disagreement(data, n, d);
   double z = 0.0;
   if (d == 1) {
     for (std::size_t i = 0; i < n; ++i) {
@@ -62,25 +83,6 @@ double disagreement(const State& x) {
         const double diff = data[base + i] - data[base + j];
         z += diff * diff;
       }
-  return z;
-}
-
-// Centred on agent 0 first: agents that agree exactly then give exactly 0, as the pairs do (the
-// planner's shortcut at consensus relies on it), and the shift keeps the sums small.
-double centred_disagreement(const double* x, std::size_t n, Eigen::Index d) {
-  double z = 0.0;
-  for (Eigen::Index c = 0; c < d; ++c) {
-    const double* xc = x + static_cast<std::size_t>(c) * n;
-    double sum = 0.0;
-    for (std::size_t i = 0; i < n; ++i) sum += xc[i] - xc[0];
-    const double mean = sum / static_cast<double>(n);
-    double spread = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double dev = (xc[i] - xc[0]) - mean;
-      spread += dev * dev;
-    }
-    z += static_cast<double>(n) * spread;
-  }
   return z;
 }
 

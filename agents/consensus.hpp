@@ -24,7 +24,7 @@ void consensus_step(const Graph& graph, Mask active, const State& current, State
 // where the pairs are O(n^2 d): at 100 agents the pairs were three quarters of a planner's time).
 double disagreement(const State& x);
 inline constexpr int kPairwiseDisagreementAgents = 64;
-// The second form on column-major data (n rows, d columns), for the planner's own copy.
-double centred_disagreement(const double* x, std::size_t n, Eigen::Index d);
+// Both forms on column-major data (n rows, d columns): the planner's stage has no State.
+double disagreement(const double* x, std::size_t n, Eigen::Index d);
 
 }  // namespace jamsim

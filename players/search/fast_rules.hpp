@@ -149,35 +149,6 @@ inline Mask largest_reply(const MoveLinks& links, int fit) {
   return r;
 }
 
-// z = sum over i < j of ||x_i - x_j||^2 in disagreement()'s order of operations, so the same
-// double. A function of its own, never inlined, so that the sum stays in a register (inlined,
-// every addition waited for the store of the one before; docs/performance.md). d = 1 skips the
-// inner loop.
-[[gnu::noinline]] inline double disagreement_of(const double* x, int n, Eigen::Index d) {
-  const auto rows = static_cast<std::size_t>(n);
-  if (n > kPairwiseDisagreementAgents) [[unlikely]]
-    return centred_disagreement(x, rows, d);
-  double z = 0.0;
-  if (d == 1) {
-    for (std::size_t i = 0; i < rows; ++i) {
-      const double xi = x[i];
-      for (std::size_t j = i + 1; j < rows; ++j) {
-        const double diff = xi - x[j];
-        z += diff * diff;
-      }
-    }
-    return z;
-  }
-  for (std::size_t i = 0; i < rows; ++i)
-    for (std::size_t j = i + 1; j < rows; ++j)
-      for (Eigen::Index col = 0; col < d; ++col) {
-        const std::size_t base = static_cast<std::size_t>(col) * rows;
-        const double diff = x[base + i] - x[base + j];
-        z += diff * diff;
-      }
-  return z;
-}
-
 // Every agent's state equal, column by column, and finite (inf - inf would make z a NaN).
 inline bool at_consensus(const double* x, int n, Eigen::Index d) {
   const auto rows = static_cast<std::size_t>(n);
@@ -190,17 +161,20 @@ inline bool at_consensus(const double* x, int n, Eigen::Index d) {
   return true;
 }
 
+// One edge's update of one column: nc += a_e (x_v - x_u) at u, its negative at v.
+inline void update_edge(const Tables& rules, std::size_t e, const double* xc, double* nc) {
+  const auto u = static_cast<std::size_t>(rules.edges[e].u);
+  const auto v = static_cast<std::size_t>(rules.edges[e].v);
+  const double a = rules.weight[e];
+  const double diff = xc[v] - xc[u];
+  nc[u] += a * diff;
+  nc[v] -= a * diff;
+}
+
 // The edges a local view holds up (players/search/local_game.hpp), one column: apart from the
 // masked edges' loop, which a graph of at most 64 edges runs alone.
 [[gnu::noinline]] inline void apply_held_edges(const Tables& rules, const double* xc, double* nc) {
-  for (std::size_t e = rules.held_from; e < rules.edges.size(); ++e) {
-    const auto u = static_cast<std::size_t>(rules.edges[e].u);
-    const auto v = static_cast<std::size_t>(rules.edges[e].v);
-    const double a = rules.weight[e];
-    const double diff = xc[v] - xc[u];
-    nc[u] += a * diff;
-    nc[v] -= a * diff;
-  }
+  for (std::size_t e = rules.held_from; e < rules.edges.size(); ++e) update_edge(rules, e, xc, nc);
 }
 
 struct StagePayoff {
@@ -220,20 +194,12 @@ StagePayoff stage_payoff(const Tables& rules, const double* x, Mask active, doub
   for (Eigen::Index col = 0; col < rules.d; ++col) {
     const double* xc = x + static_cast<std::size_t>(col) * rows;
     double* nc = next + static_cast<std::size_t>(col) * rows;
-    for_each_bit(active, [&](int e) {
-      const auto ei = static_cast<std::size_t>(e);
-      const auto u = static_cast<std::size_t>(rules.edges[ei].u);
-      const auto v = static_cast<std::size_t>(rules.edges[ei].v);
-      const double a = rules.weight[ei];
-      const double diff = xc[v] - xc[u];
-      nc[u] += a * diff;
-      nc[v] -= a * diff;
-    });
+    for_each_bit(active, [&](int e) { update_edge(rules, static_cast<std::size_t>(e), xc, nc); });
     // A local view's held edges, after the masked ones as consensus_step's Mask form has them.
     if (rules.held_from < rules.edges.size()) [[unlikely]]
       apply_held_edges(rules, xc, nc);
   }
-  const double z = disagreement_of(next, n, rules.d);
+  const double z = disagreement(next, rows, rules.d);  // out of line: the sum stays in a register
   const double cg = rules.needs_group_index ? group_index(active) : 0.0;
   return {rules.spec.attacker_payoff(z, cg), z};
 }
